@@ -1,18 +1,5 @@
-// bench/dem_throughput -- the peer scene of issue 6, one core, SI units.
-//
-// About 10,000 monodisperse spheres, d = 1 mm, rho = 2500 kg/m^3; linear normal
-// spring kn = 1000 N/m with mass-weighted damping gamma_n = 8820 1/s (e_n ~ 0.7),
-// kt = 2/7 kn, gamma_t = gamma_n / 2, mu = 0.5; gravity 9.81 m/s^2 along -z; a
-// frictional floor at z = 0; dt = 2e-6 s; skin 0.2 mm checked every step.
-//   dense: FCC crystal, a = 0.99999 d sqrt(2), 14 x 14 x 13 cells, lowest layer
-//          centred 0.5 mm above the floor, periodic in x and y (~12 contacts per sphere)
-//   loose: simple cubic lattice, spacing 1.1 d, 22 x 22 x 21, lowest layer at 0.55 mm,
-//          settling onto the floor, periodic in x and y
-// dry: contact + friction + gravity + floor.
-// wet: the same plus a capillary bridge on every contact (Willett et al. 2000 full
-//      closed form, gamma = 0.072 N/m, theta = 0, V = 1e-12 m^3, bridges form at
-//      contact and break at Willett's rupture distance, films of 1e-11 m^3 per sphere)
-//      and seed 001's lubrication (eta = 1e-3 Pa s, s0 = 5e-4 d) on every bridge.
+// bench/dem_throughput -- the peer scene of issue 6 (bench/dem_scene.hpp), one core,
+// SI units, dry and wet, dense and loose.
 // Each case runs the same fixed number of steps from its initial state (as
 // bench/peers/lammps.sh does in LAMMPS), after building the scene untimed.
 // Prints one line per case: "<state> <wetness>: X particle-steps/s, Y contacts/s"
@@ -25,72 +12,25 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <pendular/dem/lattice.hpp>
-#include <pendular/dem/simulation.hpp>
-#include <pendular/force/capillary/willett.hpp>
-#include <pendular/force/viscous/lubrication.hpp>
 #include <string>
+#include <vector>
+
+#include "dem_scene.hpp"
 
 using namespace pendular;
-using lsd = force::linear_spring_dashpot<double>;
-using fr = dem::friction<double>;
-using gr = dem::gravity<double>;
-using dry_model = dem::model<lsd, fr, dem::no_capillary, dem::no_viscous, gr>;
-using wet_model = dem::model<lsd, fr, dem::capillary<force::willett<double>>, dem::viscous<force::lubrication<double>>, gr>;
+using dry_model = bench_scene::dry_model<double>;
+using wet_model = bench_scene::wet_model<double>;
 
 namespace {
-constexpr double d = 1e-3, R = d / 2, rho = 2500, dt = 2e-6, skin = 2e-4;
 std::uint64_t g_dense_steps = 2000, g_loose_steps = 20000;
 std::map<std::string, std::pair<double, double>> g_results;  // name -> (particle-steps/s, contacts/s)
-
-lsd contact_law() { return lsd(1000, 1000 * 2.0 / 7, force::damping_kind::mass_weighted, 8820, 4410); }
-
-template <class M>
-M make_model();
-template <>
-dry_model make_model<dry_model>() {
-  return dry_model(contact_law(), fr(0.5), {}, {}, gr(0, 0, -9.81));
-}
-template <>
-wet_model make_model<wet_model>() {
-  dem::capillary<force::willett<double>> cap(force::willett<double>(0.072, 0.0), 1e-12);
-  dem::viscous<force::lubrication<double>> visc(force::lubrication<double>(1e-3, 5e-4 * d));
-  return wet_model(contact_law(), fr(0.5), cap, visc, gr(0, 0, -9.81));
-}
-
-template <class M>
-dem::simulation<M> make_scene(bool dense) {
-  dem::box<double> b;
-  std::vector<std::array<double, 3>> xs;
-  if (dense) {
-    const double a = 0.99999 * d * std::sqrt(2.0);
-    const double o[3] = {0, 0, 0.5e-3};
-    xs = dem::fcc_lattice(14, 14, 13, a, o);
-    b.hi[0] = b.hi[1] = 14 * a;
-  } else {
-    const double a = 1.1 * d;
-    const double o[3] = {0, 0, 0.55e-3};
-    xs = dem::cubic_lattice(22, 22, 21, a, o);
-    b.hi[0] = b.hi[1] = 22 * a;
-  }
-  b.hi[2] = 30e-3;
-  b.periodic[0] = b.periodic[1] = true;
-  dem::simulation<M> sim(make_model<M>(), b, dt, skin);
-  const double v0[3] = {0, 0, 0};
-  const double film = M::has_capillary ? 1e-11 : 0.0;
-  for (const auto& x : xs) sim.add_sphere(x.data(), v0, R, rho, film);
-  const double p0[3] = {0, 0, 0}, nz[3] = {0, 0, 1};
-  sim.add_wall(dem::wall<double>::fixed_plane(p0, nz));
-  sim.prepare();
-  return sim;
-}
 
 template <class M>
 void bm_scene(benchmark::State& state, bool dense, const char* name) {
   const std::uint64_t g_steps = dense ? g_dense_steps : g_loose_steps;
   for (auto _ : state) {
     state.PauseTiming();
-    auto sim = make_scene<M>(dense);
+    auto sim = bench_scene::make_scene<M>(dense);
     state.ResumeTiming();
     double contacts = 0;
     for (std::uint64_t k = 0; k < g_steps; ++k) {
