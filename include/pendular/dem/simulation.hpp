@@ -1174,9 +1174,10 @@ class simulation {
     }
     std::uint8_t* __restrict A = active_.data();
     const std::uint8_t* __restrict IM = image_.data();
-    // Blocks of pairs, in four passes over a block (the block arrays are in the
-    // scratch member blk_):
-    //   1 geometry: the pairs that interact, n and s (the square root and division of
+    // Blocks of up to 32 interacting pairs, in four passes over a block (the block
+    // arrays are in the scratch member blk_):
+    //   1 geometry: scans the neighbour pairs in order and keeps those that interact,
+    //     with n and s, until the block is full (the square root and division of
     //     every pair are independent, so they overlap);
     //   2 normal forces, bonds, capillary and viscous terms, pair by pair; gathers what
     //     the tangential pass needs;
@@ -1206,11 +1207,13 @@ class simulation {
       if constexpr (Model::has_friction) return model_.friction.law.mu();
       else return T(0);
     }();
-    for (std::size_t kb = 0; kb < np; kb += block) {
-      const std::size_t ke = std::min(np, kb + block);
+    for (std::size_t k = 0; k < np;) {
       std::size_t ng = 0;
-      // ---- pass 1: geometry ----
-      for (std::size_t k = kb; k < ke; ++k) {
+      // ---- pass 1: geometry, until the block holds `block` pairs that interact ----
+      // (in the loose settling bench scene 13 % of the neighbour pair-steps are
+      // contacts, none in free fall: blocks of 32 neighbour pairs held about four, and
+      // pass 3 ran mostly in its scalar remainder loop)
+      for (; k < np && ng < block; ++k) {
         const std::uint32_t i = PI[k], j = PJ[k];
         T d0 = X[j] - X[i], d1 = Y[j] - Y[i], d2 = Z[j] - Z[i];
         if (IM[k]) {
