@@ -9,7 +9,8 @@
 // 2. A loaded Hertz packing (the triaxial scene's consolidation, 100 kPa): the
 //    power-iteration estimate must sit close to the real limit (stable at 0.8x,
 //    chattering at 1.3x), and the Gershgorin bound must be below it. A step of
-//    0.35 Rayleigh steps, which the pair check accepts, is rejected here.
+//    0.35 Rayleigh steps, which the pair check accepts, is rejected here. The
+//    Lanczos estimate converges to the same limit, faster.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -72,8 +73,10 @@ TEST_CASE("sphere on a plane: both estimates give the hand-derived step") {
   using S = dem::simulation<wall_model>;
   const double g = sim.network_time_step(S::time_step_method::gershgorin);
   const double p = sim.network_time_step(S::time_step_method::power_iteration, 200);
+  const double l = sim.network_time_step(S::time_step_method::lanczos, 20);
   CHECK(g == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));
   CHECK(p == doctest::Approx(s.dt_by_hand()).epsilon(1e-6));
+  CHECK(l == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));  // 6 dofs: the Krylov space is exact
   // the pair check alone knows the normal mode only: it allows more
   CHECK(sim.critical_time_step() > 1.3 * s.dt_by_hand());
 }
@@ -144,6 +147,18 @@ TEST_CASE("loaded Hertz packing: the estimate sits at the real limit") {
   INFO("estimate " << est << " s, Gershgorin " << bound << " s, 0.35 Rayleigh " << rayleigh << " s");
   CHECK(bound <= est);
   CHECK(rayleigh > est);  // the old choice of the scene: too large for this packing
+  // Lanczos: from below like the power iteration, and at least as close for the
+  // same number of products; reference: the power iteration's limit (3000 products)
+  // of the same operator, whose assembly the sphere on a plane checks by hand.
+  const double limit = probe.network_time_step(S::time_step_method::power_iteration, 3000);
+  const double l20 = probe.network_time_step(S::time_step_method::lanczos, 20);
+  const double l60 = probe.network_time_step(S::time_step_method::lanczos, 60);
+  const double p20 = probe.network_time_step(S::time_step_method::power_iteration, 20);
+  INFO("limit " << limit << " s; Lanczos 20: " << l20 << ", 60: " << l60 << "; power 20: " << p20 << ", 60: " << est);
+  CHECK(l60 >= limit * (1 - 1e-9));  // a lower estimate of the eigenvalues: a step >= the limit's
+  CHECK(l20 <= p20 * (1 + 1e-12));   // the Krylov space holds the power iterate
+  CHECK(l20 <= est * (1 + 1e-12));   // 20 Lanczos products do as well as 60 power iterations
+  CHECK(l60 == doctest::Approx(limit).epsilon(1e-6));
   auto run = [&](double factor, double& uf, double& corr) {
     auto sim = make(1e-12);
     sim.prepare();

@@ -193,9 +193,16 @@ class simulation {
   //                    approaches lambda from below, so the step it gives is an
   //                    estimate, not a bound: use it with a safety factor (the
   //                    test finds the packing stable at 0.9x and chattering at 1.3x).
+  //   lanczos          the largest Ritz value of the Krylov space of `iterations`
+  //                    products from the same start (Lanczos recurrence, no
+  //                    reorthogonalisation; the tridiagonal's largest eigenvalue by
+  //                    Sturm bisection). Also from below, and at least the power
+  //                    iteration's value for as many products: 20 products do
+  //                    better than 60 power iterations, at a third of the cost
+  //                    (tests/stability/dem_time_step.cpp, docs/dem.md).
   //   Damping is treated as if it shared the stiffness's modes (it nearly does:
   //   c ~ sqrt(k m) contact by contact). Infinity when nothing touches.
-  enum class time_step_method : unsigned char { gershgorin, power_iteration };
+  enum class time_step_method : unsigned char { gershgorin, power_iteration, lanczos };
   T network_time_step(time_step_method method = time_step_method::power_iteration, int iterations = 60) const {
     const auto& p = p_;
     const std::size_t N = p.size();
@@ -268,37 +275,28 @@ class simulation {
         }
         return *std::max_element(row.begin(), row.end());
       }
-      // power iteration on y (6 per sphere: sqrt(m) u, sqrt(I) theta)
-      std::vector<T> y(6 * N), z(6 * N);
-      std::uint64_t st = 0x9e3779b97f4a7c15ull;
-      for (auto& v : y) {
-        st = st * 6364136223846793005ull + 1442695040888963407ull;
-        v = T(static_cast<double>(st >> 11) * 0x1.0p-53 - 0.5);
-      }
-      T lam = T(0);
-      for (int it = 0; it < iterations; ++it) {
-        T yy = T(0);
-        for (T v : y) yy += v * v;
-        if (!(yy > T(0))) break;  // the matrix is zero (e.g. damping-only links): lam stays 0
-        const T inv = T(1) / std::sqrt(yy);
-        for (T& v : y) v *= inv;
-        std::fill(z.begin(), z.end(), T(0));
+      // z = A y, A = M^-1/2 (K or C) M^-1/2 assembled from the links (matrix-free);
+      // y: 6 per sphere (sqrt(m) u, sqrt(I) theta)
+      auto apply = [&](const std::vector<T>& yv, std::vector<T>& zv) {
+        const T* Y = yv.data();
+        T* Z = zv.data();
+        std::fill(zv.begin(), zv.end(), T(0));
         for (const auto& l : L) {
           const std::uint32_t i = l.i, j = l.j;
           const T sm_i = std::sqrt(p.inv_m[i]), sI_i = std::sqrt(p.inv_I[i]);
           // relative displacement at the contact point: u_j - u_i - (R_i th_i + R_j th_j) x n
           T u[3], om[3];
           for (int d = 0; d < 3; ++d) {
-            u[d] = -y[6 * i + d] * sm_i;
-            om[d] = p.R[i] * y[6 * i + 3 + d] * sI_i;
+            u[d] = -Y[6 * i + d] * sm_i;
+            om[d] = p.R[i] * Y[6 * i + 3 + d] * sI_i;
           }
           T sm_j = T(0), sI_j = T(0);
           if (j != none) {
             sm_j = std::sqrt(p.inv_m[j]);
             sI_j = std::sqrt(p.inv_I[j]);
             for (int d = 0; d < 3; ++d) {
-              u[d] += y[6 * j + d] * sm_j;
-              om[d] += p.R[j] * y[6 * j + 3 + d] * sI_j;
+              u[d] += Y[6 * j + d] * sm_j;
+              om[d] += p.R[j] * Y[6 * j + 3 + d] * sI_j;
             }
           } else {  // the sphere is "sphere 2" of a wall contact: u_i - R_i th_i x n
             for (int d = 0; d < 3; ++d) u[d] = -u[d];
@@ -313,18 +311,35 @@ class simulation {
           const T Fxn[3] = {F[1] * n[2] - F[2] * n[1], F[2] * n[0] - F[0] * n[2], F[0] * n[1] - F[1] * n[0]};
           if (j != none) {
             for (int d = 0; d < 3; ++d) {
-              z[6 * j + d] += F[d] * sm_j;
-              z[6 * i + d] -= F[d] * sm_i;
-              z[6 * i + 3 + d] += p.R[i] * Fxn[d] * sI_i;
-              z[6 * j + 3 + d] += p.R[j] * Fxn[d] * sI_j;
+              Z[6 * j + d] += F[d] * sm_j;
+              Z[6 * i + d] -= F[d] * sm_i;
+              Z[6 * i + 3 + d] += p.R[i] * Fxn[d] * sI_i;
+              Z[6 * j + 3 + d] += p.R[j] * Fxn[d] * sI_j;
             }
           } else {
             for (int d = 0; d < 3; ++d) {
-              z[6 * i + d] += F[d] * sm_i;
-              z[6 * i + 3 + d] += p.R[i] * Fxn[d] * sI_i;
+              Z[6 * i + d] += F[d] * sm_i;
+              Z[6 * i + 3 + d] += p.R[i] * Fxn[d] * sI_i;
             }
           }
         }
+      };
+      // a fixed pseudo-random start
+      std::vector<T> y(6 * N), z(6 * N);
+      std::uint64_t st = 0x9e3779b97f4a7c15ull;
+      for (auto& v : y) {
+        st = st * 6364136223846793005ull + 1442695040888963407ull;
+        v = T(static_cast<double>(st >> 11) * 0x1.0p-53 - 0.5);
+      }
+      if (method == time_step_method::lanczos) return lanczos_largest(apply, y, iterations);
+      T lam = T(0);
+      for (int it = 0; it < iterations; ++it) {
+        T yy = T(0);
+        for (T v : y) yy += v * v;
+        if (!(yy > T(0))) break;  // the matrix is zero (e.g. damping-only links): lam stays 0
+        const T inv = T(1) / std::sqrt(yy);
+        for (T& v : y) v *= inv;
+        apply(y, z);
         T yz = T(0);
         for (std::size_t q = 0; q < y.size(); ++q) yz += y[q] * z[q];
         lam = yz;
@@ -617,6 +632,71 @@ class simulation {
       return T(0);
     }
   }
+  // network_time_step(lanczos): q is the start (overwritten), apply(y, z) sets z = A y.
+  template <class Apply>
+  static T lanczos_largest(Apply& apply, std::vector<T>& q, int iterations) {
+    T qq = T(0);
+    for (T v : q) qq += v * v;
+    if (!(qq > T(0))) return T(0);
+    const T inv = T(1) / std::sqrt(qq);
+    for (T& v : q) v *= inv;
+    std::vector<T> qp(q.size(), T(0)), w(q.size());
+    std::vector<T> al, be;  // the tridiagonal: diagonal, off-diagonal
+    T beta_prev = T(0);
+    for (int it = 0; it < iterations; ++it) {
+      apply(q, w);
+      T alpha = T(0);
+      for (std::size_t k = 0; k < q.size(); ++k) alpha += q[k] * w[k];
+      al.push_back(alpha);
+      T ww = T(0);
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        w[k] -= alpha * q[k] + beta_prev * qp[k];
+        ww += w[k] * w[k];
+      }
+      const T beta = std::sqrt(ww);
+      if (!(beta > T(1e-12) * std::abs(alpha))) break;  // invariant subspace: the Ritz values are exact
+      if (it + 1 == iterations) break;
+      be.push_back(beta);
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        qp[k] = q[k];
+        q[k] = w[k] / beta;
+      }
+      beta_prev = beta;
+    }
+    return tridiagonal_largest(al, be);
+  }
+  // Largest eigenvalue of the symmetric tridiagonal matrix with diagonal a and
+  // off-diagonal b (b.size() = a.size() - 1), by bisection on the Sturm count over
+  // its Gershgorin interval, to a relative width of 4 epsilon; the upper end.
+  static T tridiagonal_largest(const std::vector<T>& a, const std::vector<T>& b) {
+    const std::size_t m = a.size();
+    T lo = a[0], hi = a[0];
+    for (std::size_t i = 0; i < m; ++i) {
+      const T r = (i > 0 ? std::abs(b[i - 1]) : T(0)) + (i + 1 < m ? std::abs(b[i]) : T(0));
+      lo = std::min(lo, a[i] - r);
+      hi = std::max(hi, a[i] + r);
+    }
+    const T tiny = std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon();
+    auto below = [&](T x) {  // the number of eigenvalues below x
+      std::size_t c = 0;
+      T d = T(1);
+      for (std::size_t i = 0; i < m; ++i) {
+        d = a[i] - x - (i > 0 ? b[i - 1] * b[i - 1] / d : T(0));
+        if (d == T(0)) d = -tiny;
+        if (d < T(0)) ++c;
+      }
+      return c;
+    };
+    const T eps4 = T(4) * std::numeric_limits<T>::epsilon();
+    for (int it = 0; it < 400 && hi - lo > eps4 * std::max(std::abs(lo), std::abs(hi)); ++it) {
+      const T mid = T(0.5) * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      if (below(mid) == m) hi = mid;
+      else lo = mid;
+    }
+    return hi;
+  }
+
   T pair_rupture(std::uint32_t i, std::uint32_t j) const {
     return rupture_gap(std::min(p_.R[i], p_.R[j]), std::max(p_.R[i], p_.R[j]));
   }
