@@ -77,6 +77,7 @@ TEST_CASE("sphere on a plane: both estimates give the hand-derived step") {
   CHECK(g == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));
   CHECK(p == doctest::Approx(s.dt_by_hand()).epsilon(1e-6));
   CHECK(l == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));  // 6 dofs: the Krylov space is exact
+  CHECK_THROWS_AS(sim.network_time_step(S::time_step_method::lanczos, 0), invalid_parameter);
   // the pair check alone knows the normal mode only: it allows more
   CHECK(sim.critical_time_step() > 1.3 * s.dt_by_hand());
 }

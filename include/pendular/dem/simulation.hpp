@@ -204,6 +204,7 @@ class simulation {
   //   c ~ sqrt(k m) contact by contact). Infinity when nothing touches.
   enum class time_step_method : unsigned char { gershgorin, power_iteration, lanczos };
   T network_time_step(time_step_method method = time_step_method::power_iteration, int iterations = 60) const {
+    validate::in_range("iterations", iterations, 1, std::numeric_limits<int>::max(), true);
     const auto& p = p_;
     const std::size_t N = p.size();
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -663,7 +664,7 @@ class simulation {
       }
       beta_prev = beta;
     }
-    return tridiagonal_largest(al, be);
+    return al.empty() ? T(0) : tridiagonal_largest(al, be);
   }
   // Largest eigenvalue of the symmetric tridiagonal matrix with diagonal a and
   // off-diagonal b (b.size() = a.size() - 1), by bisection on the Sturm count over
