@@ -74,12 +74,40 @@ TEST_CASE("sphere on a plane: both estimates give the hand-derived step") {
   const double g = sim.network_time_step(S::time_step_method::gershgorin);
   const double p = sim.network_time_step(S::time_step_method::power_iteration, 200);
   const double l = sim.network_time_step(S::time_step_method::lanczos, 20);
-  CHECK(g == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));
-  CHECK(p == doctest::Approx(s.dt_by_hand()).epsilon(1e-6));
-  CHECK(l == doctest::Approx(s.dt_by_hand()).epsilon(1e-9));  // 6 dofs: the Krylov space is exact
+  CHECK(g == doctest::Approx(s.dt_by_hand()).epsilon(1e-9).scale(0));
+  CHECK(p == doctest::Approx(s.dt_by_hand()).epsilon(1e-6).scale(0));
+  CHECK(l == doctest::Approx(s.dt_by_hand()).epsilon(1e-9).scale(0));  // 6 dofs: the Krylov space is exact
   CHECK_THROWS_AS(sim.network_time_step(S::time_step_method::lanczos, 0), invalid_parameter);
+  CHECK_THROWS_AS(sim.network_time_step(S::time_step_method::power_iteration, 0), invalid_parameter);
   // the pair check alone knows the normal mode only: it allows more
   CHECK(sim.critical_time_step() > 1.3 * s.dt_by_hand());
+}
+
+TEST_CASE("sphere on a plane in float: Lanczos stops once its Krylov space is exhausted") {
+  // 6 degrees of freedom: after a few products the recurrence has nothing left but
+  // round-off; it must stop there (in float a fixed 1e-12 breakdown threshold was
+  // never reached, and 200 products drifted 1.7e-6 off the hand value)
+  using lsdf = force::linear_spring_dashpot<float>;
+  using fmodel = dem::model<lsdf, dem::friction<float>, dem::no_capillary, dem::no_viscous, dem::gravity<float>>;
+  const resting_sphere s;
+  fmodel model(lsdf(float(s.kn), float(s.kt), force::damping_kind::absolute, float(s.cn), float(s.ct)),
+               dem::friction<float>(1e12f), dem::no_capillary{}, dem::no_viscous{}, dem::gravity<float>(0, 0, -float(s.g)));
+  dem::box<float> b;
+  for (int d = 0; d < 3; ++d) {
+    b.lo[d] = -0.01f;
+    b.hi[d] = 0.01f;
+  }
+  dem::simulation<fmodel> sim(model, b, float(0.1 * s.dt_by_hand()), 1e-4f);
+  const float x[3] = {0, 0, float(s.R - s.m() * s.g / s.kn)}, v[3] = {0, 0, 0};
+  sim.add_sphere(x, v, float(s.R), float(s.rho));
+  const float p0[3] = {0, 0, 0}, n0[3] = {0, 0, 1};
+  sim.add_wall(dem::wall<float>::fixed_plane(p0, n0));
+  sim.prepare();
+  using S = dem::simulation<fmodel>;
+  for (int k : {6, 20, 200, 2000}) {
+    INFO(k << " products");
+    CHECK(double(sim.network_time_step(S::time_step_method::lanczos, k)) == doctest::Approx(s.dt_by_hand()).epsilon(1e-6).scale(0));
+  }
 }
 
 TEST_CASE("sphere on a plane: the stepper is stable below the step and unstable above") {
@@ -116,7 +144,7 @@ TEST_CASE("a step above the network estimate is rejected with the parameter name
   // limit_time_step: one estimate, lowered only above the trigger
   const double est = ok.network_time_step();
   CHECK(ok.limit_time_step(0.5, 0.95) == est);
-  CHECK(ok.dt() == doctest::Approx(0.9 * s.dt_by_hand()).epsilon(1e-12));  // 0.9 < 0.95: kept
+  CHECK(ok.dt() == doctest::Approx(0.9 * s.dt_by_hand()).epsilon(1e-12).scale(0));  // 0.9 < 0.95: kept
   CHECK(ok.limit_time_step(0.5, 0.8) == est);
   CHECK(ok.dt() == 0.5 * est);
   CHECK_THROWS_AS(ok.limit_time_step(1.5), invalid_parameter);
@@ -156,10 +184,10 @@ TEST_CASE("loaded Hertz packing: the estimate sits at the real limit") {
   const double l60 = probe.network_time_step(S::time_step_method::lanczos, 60);
   const double p20 = probe.network_time_step(S::time_step_method::power_iteration, 20);
   INFO("limit " << limit << " s; Lanczos 20: " << l20 << ", 60: " << l60 << "; power 20: " << p20 << ", 60: " << est);
-  CHECK(l60 >= limit * (1 - 1e-9));  // a lower estimate of the eigenvalues: a step >= the limit's
+  CHECK(l60 >= limit * (1 - 1e-9));  // not beyond the power iteration's limit (both from below)
   CHECK(l20 <= p20 * (1 + 1e-12));   // the Krylov space holds the power iterate
   CHECK(l20 <= est * (1 + 1e-12));   // 20 Lanczos products do as well as 60 power iterations
-  CHECK(l60 == doctest::Approx(limit).epsilon(1e-6));
+  CHECK(l60 == doctest::Approx(limit).epsilon(1e-6).scale(0));
   auto run = [&](double factor, double& uf, double& corr) {
     auto sim = make(1e-12);
     sim.prepare();

@@ -204,7 +204,8 @@ class simulation {
   //   c ~ sqrt(k m) contact by contact). Infinity when nothing touches.
   enum class time_step_method : unsigned char { gershgorin, power_iteration, lanczos };
   T network_time_step(time_step_method method = time_step_method::power_iteration, int iterations = 60) const {
-    validate::in_range("iterations", iterations, 1, std::numeric_limits<int>::max(), true);
+    if (method != time_step_method::gershgorin)
+      validate::in_range("iterations", iterations, 1, std::numeric_limits<int>::max(), true);
     const auto& p = p_;
     const std::size_t N = p.size();
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -644,6 +645,11 @@ class simulation {
     std::vector<T> qp(q.size(), T(0)), w(q.size());
     std::vector<T> al, be;  // the tridiagonal: diagonal, off-diagonal
     T beta_prev = T(0);
+    // breakdown (an invariant subspace: the Ritz values are exact) once beta is at
+    // round-off level against the tridiagonal's norm; in float, 1e-12 would never be
+    // reached and the recurrence would run on noise
+    const T rel = std::max(T(1e-12), T(64) * std::numeric_limits<T>::epsilon());
+    T norm = T(0);
     for (int it = 0; it < iterations; ++it) {
       apply(q, w);
       T alpha = T(0);
@@ -655,7 +661,8 @@ class simulation {
         ww += w[k] * w[k];
       }
       const T beta = std::sqrt(ww);
-      if (!(beta > T(1e-12) * std::abs(alpha))) break;  // invariant subspace: the Ritz values are exact
+      norm = std::max(norm, std::abs(alpha) + beta + beta_prev);
+      if (!(beta > rel * norm)) break;
       if (it + 1 == iterations) break;
       be.push_back(beta);
       for (std::size_t k = 0; k < q.size(); ++k) {
