@@ -10,6 +10,8 @@
 //  * equal spheres, equal angles: the stable bridge is symmetric (delta1 = delta2).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/bridge/young_laplace.hpp>
 
@@ -35,8 +37,8 @@ TEST_CASE("axial force is constant along the computed meridian and matches both 
     REQUIRE(rup.ok());
     const meniscus m = yl.at_volume(c.V, c.xs * rup.gap);
     REQUIRE(m.ok());
-    CHECK(m.volume == doctest::Approx(c.V).epsilon(1e-7));
-    CHECK(m.gap == doctest::Approx(c.xs * rup.gap).epsilon(1e-6));
+    CHECK(m.volume == pendular_test::approx(c.V).epsilon(1e-7));
+    CHECK(m.gap == pendular_test::approx(c.xs * rup.gap).epsilon(1e-6));
     const double F = -m.force;  // attraction
     CHECK(F > 0);
     // contact-line formula on sphere 1 and 2 (user's numbering)
@@ -44,11 +46,11 @@ TEST_CASE("axial force is constant along the computed meridian and matches both 
                       pi * c.R1 * c.R1 * std::sin(m.delta1) * std::sin(m.delta1) * m.suction;
     const double F2 = 2 * pi * gamma * c.R2 * std::sin(m.delta2) * std::sin(m.delta2 + c.th) +
                       pi * c.R2 * c.R2 * std::sin(m.delta2) * std::sin(m.delta2) * m.suction;
-    CHECK(F1 == doctest::Approx(F).epsilon(1e-7));
-    CHECK(F2 == doctest::Approx(F).epsilon(1e-7));
+    CHECK(F1 == pendular_test::approx(F).epsilon(1e-7));
+    CHECK(F2 == pendular_test::approx(F).epsilon(1e-7));
     if (m.interior_neck) {
       const double Fn = 2 * pi * gamma * m.neck_radius + pi * m.neck_radius * m.neck_radius * m.suction;
-      CHECK(Fn == doctest::Approx(F).epsilon(1e-7));
+      CHECK(Fn == pendular_test::approx(F).epsilon(1e-7));
     }
     // every cross-section of the profile
     const auto prof = yl.profile(m, 201);
@@ -58,8 +60,8 @@ TEST_CASE("axial force is constant along the computed meridian and matches both 
     CHECK(worst < 1e-6);
     // profile ends on the two spheres
     const double D = c.R1 + c.R2 + m.gap;
-    CHECK(std::hypot(prof.front().x, prof.front().y) == doctest::Approx(c.R1).epsilon(1e-7));
-    CHECK(std::hypot(prof.back().x - D, prof.back().y) == doctest::Approx(c.R2).epsilon(1e-6));
+    CHECK(std::hypot(prof.front().x, prof.front().y) == pendular_test::approx(c.R1).epsilon(1e-7));
+    CHECK(std::hypot(prof.back().x - D, prof.back().y) == pendular_test::approx(c.R2).epsilon(1e-6));
     CHECK(m.error_estimate < 1e-6);
   }
 }
@@ -78,12 +80,12 @@ TEST_CASE("constant volume and constant suction are inverse problems") {
           if (!ms.ok()) continue;  // no bridge at this suction and gap
           ++tested;
           CHECK(ms.branch == pendular::bridge::meniscus_branch::stable);
-          CHECK(ms.gap == doctest::Approx(s).epsilon(1e-8));
+          CHECK(std::abs(ms.gap - s) <= 1e-8);  // lengths in units of R1 = 1 (s = 0 included)
           const meniscus mv = yl.at_volume(ms.volume, s);
           REQUIRE(mv.ok());
-          CHECK(mv.suction == doctest::Approx(S).epsilon(1e-6));
-          CHECK(mv.force == doctest::Approx(ms.force).epsilon(1e-6));
-          CHECK(mv.delta1 == doctest::Approx(ms.delta1).epsilon(1e-6));
+          CHECK(mv.suction == pendular_test::approx(S).epsilon(1e-6));
+          CHECK(mv.force == pendular_test::approx(ms.force).epsilon(1e-6));
+          CHECK(mv.delta1 == pendular_test::approx(ms.delta1).epsilon(1e-6));
         }
       }
       CHECK(tested >= 6);
@@ -121,7 +123,7 @@ TEST_CASE("sphere-plane limit at contact: F -> 2 pi gamma R (cos th1 + cos th2)"
     const meniscus m = yl.at_volume(1e-8, 0.0);
     REQUIRE(m.ok());
     CAPTURE(t1); CAPTURE(t2);
-    CHECK(-m.force == doctest::Approx(2 * pi * R * (std::cos(t1) + std::cos(t2))).epsilon(5e-3));
+    CHECK(-m.force == pendular_test::approx(2 * pi * R * (std::cos(t1) + std::cos(t2))).epsilon(5e-3));
   }
 }
 
@@ -132,7 +134,7 @@ TEST_CASE("rupture distance close to Lian et al. for small volumes (theta = 0)")
       const meniscus rup = yl.rupture(V);
       REQUIRE(rup.ok());
       CAPTURE(r); CAPTURE(V);
-      CHECK(rup.gap == doctest::Approx(std::cbrt(V)).epsilon(0.01));
+      CHECK(rup.gap == pendular_test::approx(std::cbrt(V)).epsilon(0.01));
       // a bridge exists just below, none just above
       CHECK(yl.at_volume(V, 0.999 * rup.gap).ok());
       CHECK(yl.at_volume(V, 1.001 * rup.gap).status == pendular::bridge::meniscus_status::no_bridge);
@@ -145,7 +147,7 @@ TEST_CASE("equal spheres and angles: the stable bridge is symmetric") {
   for (double s : {0.0, 0.05, 0.15}) {
     const meniscus m = yl.at_volume(1e-2, s);
     REQUIRE(m.ok());
-    CHECK(m.delta1 == doctest::Approx(m.delta2).epsilon(1e-6));
+    CHECK(m.delta1 == pendular_test::approx(m.delta2).epsilon(1e-6));
     CHECK(m.interior_neck);
   }
 }
@@ -155,7 +157,7 @@ TEST_CASE("radii in either order give the same bridge") {
   const meniscus ma = a.at_volume(2e-2, 0.1), mb = b.at_volume(2e-2, 0.1);
   REQUIRE(ma.ok());
   REQUIRE(mb.ok());
-  CHECK(ma.force == doctest::Approx(mb.force).epsilon(1e-9));
-  CHECK(ma.delta1 == doctest::Approx(mb.delta2).epsilon(1e-9));
-  CHECK(ma.delta2 == doctest::Approx(mb.delta1).epsilon(1e-9));
+  CHECK(ma.force == pendular_test::approx(mb.force).epsilon(1e-9));
+  CHECK(ma.delta1 == pendular_test::approx(mb.delta2).epsilon(1e-9));
+  CHECK(ma.delta2 == pendular_test::approx(mb.delta1).epsilon(1e-9));
 }

@@ -10,6 +10,8 @@
 //    and with (5/2) G of the normal forces only (the two coincide only for isotropic D).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -66,7 +68,7 @@ TEST_CASE("LAMMPS fixture: virial pressure tensor and contact fabric agree") {
     CHECK(s.skipped == 0);
     CHECK(s.n_particles == 216);
     // box volume from the dump header equals LAMMPS's vol
-    CHECK(s.volume == doctest::Approx(ref[k].vol).epsilon(1e-12));
+    CHECK(s.volume == pendular_test::approx(ref[k].vol).epsilon(1e-12));
     h::homogenizer<double> hom(4);
     hom.add_all(s.records);
     h::homogenize_options<double> o;
@@ -87,7 +89,7 @@ TEST_CASE("LAMMPS fixture: virial pressure tensor and contact fabric agree") {
     const auto D = six(r.fabric.solid.D);
     for (int c = 0; c < 6; ++c) {
       CAPTURE(c);
-      CHECK(D[c] == doctest::Approx(ref[k].fab[c]).epsilon(1e-8).scale(1.0));
+      CHECK(D[c] == pendular_test::approx(ref[k].fab[c]).epsilon(1e-8).scale(1.0));
     }
     // LAMMPS force/normal = its weighted estimate, from our records.  Agreement is 1e-6
     // relative, not 1e-9 as for the stress and D: the residual is not explained (the
@@ -95,7 +97,7 @@ TEST_CASE("LAMMPS fixture: virial pressure tensor and contact fabric agree") {
     const auto an = six(h::weighted_normal_force_fabric(s.records, r.fabric.solid.D));
     for (int c = 0; c < 6; ++c) {
       CAPTURE(c);
-      CHECK(an[c] == doctest::Approx(ref[k].fn[c]).epsilon(1e-5).scale(1.0));
+      CHECK(an[c] == pendular_test::approx(ref[k].fn[c]).epsilon(1e-5).scale(1.0));
     }
   }
 }

@@ -10,6 +10,8 @@
 // do not resolve the D_stop difference (docs/examples/agglomerate-impact.md).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 
 #include "../../examples/agglomerate_impact/scene.hpp"
@@ -63,7 +65,7 @@ TEST_CASE("agglomerate impact: packing is dense and bonded (seed 001 Section 3)"
   CHECK(r.pk.phi < 0.7);
   // bridges on all pairs within the rupture distance: a dense packing has Z > 4
   CHECK(r.rev.Z0 > 4.0);
-  CHECK(r.rev.Z0 == doctest::Approx(r.irr.Z0));  // same packing, same bonds
+  CHECK(r.rev.Z0 == pendular_test::approx(r.irr.Z0));  // same packing, same bonds
 }
 
 TEST_CASE("agglomerate impact: the time step is inside the contact network's stable step") {
@@ -93,17 +95,17 @@ TEST_CASE("agglomerate impact: impact speed follows free fall (hand calculation)
   // lowest point D0/4 above the plane, v0 downward, gravity: v_i^2 = v0^2 + 2 g D0/4
   // (cohesion is internal, lubrication acts only on relative motion).
   const double vi = std::sqrt(r.p.v0 * r.p.v0 + 2 * r.p.g * r.pk.D0 / 4);
-  CHECK(r.rev.v_i == doctest::Approx(vi).epsilon(0.01));
-  CHECK(r.irr.v_i == doctest::Approx(vi).epsilon(0.01));
+  CHECK(r.rev.v_i == pendular_test::approx(vi).epsilon(0.01));
+  CHECK(r.irr.v_i == pendular_test::approx(vi).epsilon(0.01));
   // I_c (Eq. 14) by hand: (v_i / D0) <d> sqrt(rho / sigma_c), sigma_c = pi gamma / <d>
   const double sc = M_PI * r.p.gamma / r.pk.mean_d;
-  CHECK(r.rev.I_c == doctest::Approx(vi / r.pk.D0 * r.pk.mean_d * std::sqrt(r.p.rho / sc)).epsilon(0.01));
+  CHECK(r.rev.I_c == pendular_test::approx(vi / r.pk.D0 * r.pk.mean_d * std::sqrt(r.p.rho / sc)).epsilon(0.01));
 }
 
 TEST_CASE("agglomerate impact: reversible bonds give a higher deposit, consume more energy, keep more bridges "
           "(seed 001 Figs. 8, 9, 12)") {
   const auto& r = shared();
-  CHECK(r.rev.E_before == doctest::Approx(r.irr.E_before));
+  CHECK(r.rev.E_before == pendular_test::approx(r.irr.E_before));
   // D_stop/D_0 from the deposit's centre of mass (twice its height above the plane; the
   // seed's highest-sphere height is too noisy at 300 spheres to order the two, see the
   // docs page). Measured over 5 packings (seeds 1-5): reversible 0.46-0.49, irreversible

@@ -37,6 +37,8 @@
 //     no agreement for s = 1.)
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -75,15 +77,15 @@ TEST_CASE("tensile_cohesion: reduced wet packing against seed 000 Eq. 6") {
   CHECK(w.dt <= 0.7 * w.dt_net_prepared * (1 + 1e-12));
   CHECK(w.dt_over_net_max < 0.85);
   // s of the sample vs the uniform closed form (x = 1/2): 400 draws, sampling error < 1 %
-  CHECK(w.s == doctest::Approx(theory::polydispersity_factor_uniform(1.0, 2.0)).epsilon(0.02));
+  CHECK(w.s == pendular_test::approx(theory::polydispersity_factor_uniform(1.0, 2.0)).epsilon(0.02));
   REQUIRE(w.sigma_th > 0);
   REQUIRE(w.z > 3);
   CHECK(w.sigma_t > 0.15 * w.sigma_th);
   CHECK(w.sigma_t < w.sigma_th);
   // plates vs slab (Love-Weber) at the peak
-  CHECK(w.peak_total == doctest::Approx(w.sigma_t).epsilon(0.15));
+  CHECK(w.peak_total == pendular_test::approx(w.sigma_t).epsilon(0.15));
   // decomposition adds up (the slab total is contact + capillary, no viscous effect)
-  CHECK(w.peak_contact + w.peak_cap_contact + w.peak_cap_gap == doctest::Approx(w.peak_total).epsilon(1e-9));
+  CHECK(w.peak_contact + w.peak_cap_contact + w.peak_cap_gap == pendular_test::approx(w.peak_total).epsilon(1e-9));
   CHECK(w.peak_cap_contact > w.peak_cap_gap);
 
   auto cd = c;
@@ -110,7 +112,7 @@ TEST_CASE("tensile_cohesion: doubling gamma doubles sigma_t (mean of 3 preparati
   }
   const double mean = sum / 3;
   MESSAGE("mean ratio " << mean);
-  CHECK(mean == doctest::Approx(2.0).epsilon(0.099 / 2.0));
+  CHECK(mean == pendular_test::approx(2.0).epsilon(0.099 / 2.0));
 }
 
 TEST_CASE("tensile_cohesion: shear route, peak Coulomb cohesion against c_th (seed 000 Eq. 8)") {

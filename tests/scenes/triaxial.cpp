@@ -9,6 +9,8 @@
 // against the direct toroidal gorge law (seed 002 Eqs. 1-2).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -34,7 +36,7 @@ TEST_CASE("gorge_table reproduces the direct toroidal gorge law") {
       continue;
     }
     const auto pt = tab.pair(R1, R2);
-    CHECK(pt.s_max == doctest::Approx(pd.s_max).epsilon(0.01));
+    CHECK(pt.s_max == pendular_test::approx(pd.s_max).epsilon(0.01));
     const double s = 0.95 * std::min(pd.s_max, pt.s_max) * U(rng);
     const auto a = direct.evaluate(pd, s);
     const auto b = tab.evaluate(pt, s);
@@ -80,7 +82,7 @@ TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean s
   CHECK(wet.uf_mean < 0.01);
   CHECK(wet.q > dry.q);
   // dry: no capillary stress
-  CHECK(dry.p_cont == doctest::Approx(dry.p).epsilon(1e-12));
+  CHECK(dry.p_cont == pendular_test::approx(dry.p).epsilon(1e-12));
   CHECK(dry.Z_w == 0.0);
   // wet: capillary stress pulls (p_cap < 0, seed 002 Eq. 9 sign), pendular saturation
   CHECK(wet.p_cont > wet.p);
@@ -90,8 +92,8 @@ TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean s
   // the lateral servo walls hold sigma_3 during shear (every row: the servo's tolerance
   // is 2 %; a 300-sphere sample slips in bursts that move a wall stress by up to ~10 %)
   for (const auto* rows : {&rd, &rw}) {
-    for (const auto& r : *rows) CHECK(r.sigma3 == doctest::Approx(10e3).epsilon(0.10));
-    CHECK(rows->back().strain == doctest::Approx(0.1).epsilon(0.02));
+    for (const auto& r : *rows) CHECK(r.sigma3 == pendular_test::approx(10e3).epsilon(0.10));
+    CHECK(rows->back().strain == pendular_test::approx(0.1).epsilon(0.02));
     CHECK(rows->back().q > 0);
   }
 }
@@ -102,13 +104,13 @@ TEST_CASE("gorge_table<float> agrees with gorge_table<double>") {
   const sc::gorge_table<float> tf(direct, 9e-6, 11e-6);
   const auto pd = td.pair(9.7e-6, 10.6e-6);
   const auto pf = tf.pair(9.7e-6f, 10.6e-6f);
-  CHECK(double(pf.s_max) == doctest::Approx(pd.s_max).epsilon(1e-5));
+  CHECK(double(pf.s_max) == pendular_test::approx(pd.s_max).epsilon(1e-5));
   for (double t : {0.0, 0.3, 0.7, 0.99}) {
     const double s = t * pd.s_max;
     const auto a = td.evaluate(pd, s);
     const auto b = tf.evaluate(pf, float(s));
     CHECK(a.f < 0);
-    CHECK(double(b.f) == doctest::Approx(a.f).epsilon(1e-4));
-    CHECK(double(b.volume) == doctest::Approx(a.volume).epsilon(1e-4));
+    CHECK(double(b.f) == pendular_test::approx(a.f).epsilon(1e-4));
+    CHECK(double(b.volume) == pendular_test::approx(a.volume).epsilon(1e-4));
   }
 }

@@ -4,6 +4,8 @@
 // status (no_bridge / not_converged) with all fields zero, never a NaN.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/bridge/young_laplace.hpp>
 
@@ -43,7 +45,7 @@ TEST_CASE("constant volume from contact to rupture: finite, attractive, continuo
       REQUIRE(m.ok());
       CHECK(all_finite(m));
       CHECK(m.force < 0);  // attraction in this range (theta <= 80 deg, V <= 0.2 away from contact+large V)
-      CHECK(m.volume == doctest::Approx(c.V).epsilon(1e-6));
+      CHECK(m.volume == pendular_test::approx(c.V).epsilon(1e-6));
       if (i > 0) {
         // |f| decreases with the gap at constant volume, without jumps
         CHECK(-m.force <= -prev * (1 + 1e-7));
@@ -52,7 +54,7 @@ TEST_CASE("constant volume from contact to rupture: finite, attractive, continuo
       prev = m.force;
     }
     // at rupture the force is the end of the same curve
-    CHECK(rup.force == doctest::Approx(prev).epsilon(1e-4));
+    CHECK(rup.force == pendular_test::approx(prev).epsilon(1e-4));
   }
 }
 
@@ -88,7 +90,7 @@ TEST_CASE("large contact angle and large volume at contact: finite, convex bridg
   // gorge check at the widest section: F = 2 pi gamma r + pi r^2 S
   const double pi = 3.141592653589793;
   if (m.interior_neck)
-    CHECK(-m.force == doctest::Approx(2 * pi * m.neck_radius + pi * m.neck_radius * m.neck_radius * m.suction)
+    CHECK(-m.force == pendular_test::approx(2 * pi * m.neck_radius + pi * m.neck_radius * m.neck_radius * m.suction)
                           .epsilon(1e-6));
 }
 
@@ -123,7 +125,7 @@ TEST_CASE("constant suction: volume and force continuous in the gap up to the la
       CAPTURE(r); CAPTURE(s);
       REQUIRE(m.ok());
       CHECK(all_finite(m));
-      CHECK(m.suction == doctest::Approx(S).epsilon(1e-12));
+      CHECK(m.suction == pendular_test::approx(S).epsilon(1e-12));
       CHECK(m.force < 0);
       if (i == 0) v0 = m.volume;
       if (i > 0) {

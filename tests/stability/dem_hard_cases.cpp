@@ -3,6 +3,8 @@
 // and the whole stepper in float.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/dem/simulation.hpp>
 #include <pendular/force/capillary/richefeu.hpp>
@@ -50,7 +52,7 @@ TEST_CASE("coincident centres and a bridge exactly at rupture stay finite") {
   CHECK(all_finite(p.vy));
   CHECK(all_finite(p.fx));
   CHECK(p.film[3] == 0.0);
-  CHECK(sim.liquid_total() == doctest::Approx(3e-12).epsilon(1e-14));
+  CHECK(sim.liquid_total() == pendular_test::approx(3e-12).epsilon(1e-14));
 }
 
 TEST_CASE("a fast sphere crossing the periodic box many times") {
@@ -71,7 +73,7 @@ TEST_CASE("a fast sphere crossing the periodic box many times") {
   CHECK(sim.rebuild_count() > 100);
   const double E = 0.5 * p.m[0] * (p.vx[0] * p.vx[0] + p.vy[0] * p.vy[0] + p.vz[0] * p.vz[0]) +
                    0.5 * p.m[1] * (p.vx[1] * p.vx[1] + p.vy[1] * p.vy[1] + p.vz[1] * p.vz[1]);
-  CHECK(E == doctest::Approx(0.5 * p.m[0] * (2500 + 900 + 400)).epsilon(1e-3));  // elastic: energy kept
+  CHECK(E == pendular_test::approx(0.5 * p.m[0] * (2500 + 900 + 400)).epsilon(1e-3));  // elastic: energy kept
 }
 
 TEST_CASE("the stepper in float: head-on restitution") {
@@ -88,5 +90,5 @@ TEST_CASE("the stepper in float: head-on restitution") {
   sim.prepare();
   sim.run(1500);
   const auto& p = sim.spheres();
-  CHECK(double((p.vx[1] - p.vx[0]) / 0.2f) == doctest::Approx(0.7).epsilon(1e-2));
+  CHECK(double((p.vx[1] - p.vx[0]) / 0.2f) == pendular_test::approx(0.7).epsilon(1e-2));
 }

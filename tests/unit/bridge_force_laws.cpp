@@ -5,6 +5,8 @@
 // bridges (the toroidal error is a few per cent, Lian et al. 1993).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/force/capillary/gorge.hpp>
 #include <pendular/force/capillary/young_laplace_law.hpp>
@@ -18,13 +20,13 @@ TEST_CASE_TEMPLATE("young_laplace_law: force of the exact meniscus, zero beyond 
   const bridge::young_laplace yl(1e-3, 2e-3, 0.3, 0.3, 0.072, 1e-9);
   const bridge::meniscus rup = yl.rupture(1e-11);
   REQUIRE(rup.ok());
-  CHECK(static_cast<double>(p.s_rup) == doctest::Approx(rup.gap).epsilon(1e-6));
+  CHECK(static_cast<double>(p.s_rup) == pendular_test::approx(rup.gap).epsilon(1e-6));
   for (double x : {0.0, 0.4, 0.9}) {
     const double s = x * rup.gap;
     const T f = law(p, T(s));
     const bridge::meniscus m = yl.at_volume(1e-11, s);
     REQUIRE(m.ok());
-    CHECK(static_cast<double>(f) == doctest::Approx(m.force).epsilon(std::is_same_v<T, float> ? 1e-5 : 1e-8));
+    CHECK(static_cast<double>(f) == pendular_test::approx(m.force).epsilon(std::is_same_v<T, float> ? 1e-5 : 1e-8));
     CHECK(f < T(0));
   }
   CHECK(law(p, T(1.01) * p.s_rup) == T(0));
@@ -49,7 +51,7 @@ TEST_CASE_TEMPLATE("gorge (toroidal): constant suction force, volume and largest
   const auto b = bridge::toroidal_at_suction(g, S, T(0));
   REQUIRE(b.ok);
   CHECK(static_cast<double>(r0.f) ==
-        doctest::Approx(-(2 * M_PI * double(gamma) * double(b.neck) + M_PI * double(b.neck) * double(b.neck) * double(S)))
+        pendular_test::approx(-(2 * M_PI * double(gamma) * double(b.neck) + M_PI * double(b.neck) * double(b.neck) * double(S)))
             .epsilon(std::is_same_v<T, float> ? 1e-4 : 1e-10));
   // bridges exist up to s_max, none beyond
   CHECK(law.evaluate(p, T(0.98) * p.s_max).bridge);
@@ -70,13 +72,13 @@ TEST_CASE("gorge: exact and toroidal menisci agree within a few per cent for sma
     CHECK(std::fabs(a.f - b.f) / std::fabs(b.f) < 0.03);
     CHECK(std::fabs(a.volume - b.volume) / b.volume < 0.1);
   }
-  CHECK(pe.s_max == doctest::Approx(pt.s_max).epsilon(0.1));
+  CHECK(pe.s_max == pendular_test::approx(pt.s_max).epsilon(0.1));
 }
 
 TEST_CASE_TEMPLATE("toroidal law: constant volume, Lian rupture, close to the exact force", T, double, float) {
   const force::toroidal<T> law(T(1), T(0.3));
   const auto p = law.pair(T(1), T(3), T(1e-4));
-  CHECK(static_cast<double>(p.s_rup) == doctest::Approx((1 + 0.15) * std::cbrt(1e-4)).epsilon(1e-5));
+  CHECK(static_cast<double>(p.s_rup) == pendular_test::approx((1 + 0.15) * std::cbrt(1e-4)).epsilon(1e-5));
   const bridge::young_laplace yl(1, 3, 0.3, 0.3, 1, 1e-10);
   for (double s : {0.0, 0.005, 0.02}) {
     const double fe = yl.at_volume(1e-4, s).force;

@@ -3,6 +3,8 @@
 // exact Young-Laplace bridge for small volumes.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/bridge/toroidal.hpp>
 #include <pendular/bridge/young_laplace.hpp>
@@ -42,16 +44,16 @@ TEST_CASE_TEMPLATE("toroidal volume agrees with quadrature; arc meets spheres at
     REQUIRE(b.ok);
     CHECK(std::isfinite(static_cast<double>(b.volume)));
     CHECK(static_cast<double>(b.volume) ==
-          doctest::Approx(quadrature_volume(g, b)).epsilon(std::is_same_v<T, float> ? 2e-3 : 1e-6));
+          pendular_test::approx(quadrature_volume(g, b)).epsilon(std::is_same_v<T, float> ? 2e-3 : 1e-6));
     // suction (seed 002 Eq. 1) and gorge force (Eq. 2) at an interior neck
-    CHECK(static_cast<double>(b.suction) == doctest::Approx(0.072 * (1 / rho - 1 / double(b.neck))).epsilon(1e-4));
+    CHECK(static_cast<double>(b.suction) == pendular_test::approx(0.072 * (1 / rho - 1 / double(b.neck))).epsilon(1e-4));
     CHECK(b.force < T(0));
   }
   // contact angle at sphere 1: the circle centre is at distance^2 rho^2 + R^2 + 2 rho R cos(theta)
   const auto b = toroidal_from_radius(g, T(0.05), T(0.1));
   const double cy = double(b.neck) + 0.1, x1 = std::cos(double(b.delta1)), y1 = std::sin(double(b.delta1));
   const double cx = x1 + std::sqrt(0.01 - (y1 - cy) * (y1 - cy));
-  CHECK(cx * cx + cy * cy == doctest::Approx(0.01 + 1 + 2 * 0.1 * std::cos(0.3)).epsilon(1e-4));
+  CHECK(cx * cx + cy * cy == pendular_test::approx(0.01 + 1 + 2 * 0.1 * std::cos(0.3)).epsilon(1e-4));
 }
 
 TEST_CASE("toroidal constant suction and constant volume are inverse") {
@@ -60,11 +62,11 @@ TEST_CASE("toroidal constant suction and constant volume are inverse") {
     for (double s : {0.0, 0.02}) {
       const auto bs = toroidal_at_suction(g, S, s);
       REQUIRE(bs.ok);
-      CHECK(bs.suction == doctest::Approx(S).epsilon(1e-9));
+      CHECK(bs.suction == pendular_test::approx(S).epsilon(1e-9));
       const auto bv = toroidal_at_volume(g, bs.volume, s);
       REQUIRE(bv.ok);
-      CHECK(bv.rho == doctest::Approx(bs.rho).epsilon(1e-8));
-      CHECK(bv.force == doctest::Approx(bs.force).epsilon(1e-8));
+      CHECK(bv.rho == pendular_test::approx(bs.rho).epsilon(1e-8));
+      CHECK(bv.force == pendular_test::approx(bs.force).epsilon(1e-8));
     }
   }
   // too high a suction for a wide gap: no bridge, zero fields
@@ -79,7 +81,7 @@ TEST_CASE("toroidal small-volume contact limit and closeness to the exact bridge
     const toroidal_geometry<double> g{1.0, r, th, th, 1.0};
     const auto b = toroidal_at_volume(g, 1e-9, 0.0);
     REQUIRE(b.ok);
-    CHECK(-b.force / (2 * pi * RD * std::cos(th)) == doctest::Approx(1.0).epsilon(5e-3));
+    CHECK(-b.force / (2 * pi * RD * std::cos(th)) == pendular_test::approx(1.0).epsilon(5e-3));
     // a small bridge at a moderate gap: the circle arc is within a few per cent
     young_laplace yl(1.0, r, th, th, 1.0, 1e-10);
     const auto e = yl.at_volume(1e-4, 0.02);

@@ -3,6 +3,8 @@
 // Antypov & Elliott (2011) calibration of the Hertz damping, hand calculations.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/core/error.hpp>
 #include <pendular/force/contact/friction.hpp>
@@ -44,16 +46,16 @@ TEST_CASE_TEMPLATE("linear spring-dashpot: force parts by hand", T, float, doubl
   const force::linear_spring_dashpot<T> law(T(1000), T(2000.0 / 7), damping_kind::mass_weighted, T(8820), T(4410));
   const T m = T(2500 * 3.14159265358979 / 6 * 1e-9);  // 1 mm sphere of rho 2500
   const auto p = law.pair(m / 2);
-  CHECK(p.cn == doctest::Approx(double(m / 2 * 8820)).epsilon(1e-6));
-  CHECK(p.ct == doctest::Approx(double(m / 2 * 4410)).epsilon(1e-6));
+  CHECK(p.cn == pendular_test::approx(double(m / 2 * 8820)).epsilon(1e-6));
+  CHECK(p.ct == pendular_test::approx(double(m / 2 * 4410)).epsilon(1e-6));
   const auto f = law(p, T(1e-6), T(-0.01));
-  CHECK(f.elastic == doctest::Approx(1e-3).epsilon(1e-6));
-  CHECK(f.damping == doctest::Approx(double(m / 2 * 8820 * 0.01)).epsilon(1e-5));
+  CHECK(f.elastic == pendular_test::approx(1e-3).epsilon(1e-6));
+  CHECK(f.damping == pendular_test::approx(double(m / 2 * 8820 * 0.01)).epsilon(1e-5));
   const auto g = law(p, T(-1e-6), T(-0.01));  // apart: nothing
   CHECK(g.elastic == T(0));
   CHECK(g.damping == T(0));
-  CHECK(law.energy(p, T(2e-6)) == doctest::Approx(0.5 * 1000 * 4e-12).epsilon(1e-5));
-  CHECK(law.tangential(p, T(1e-6)).kt == doctest::Approx(2000.0 / 7).epsilon(1e-6));
+  CHECK(law.energy(p, T(2e-6)) == pendular_test::approx(0.5 * 1000 * 4e-12).epsilon(1e-5));
+  CHECK(law.tangential(p, T(1e-6)).kt == pendular_test::approx(2000.0 / 7).epsilon(1e-6));
 }
 
 TEST_CASE("linear spring-dashpot: restitution equals exp(-pi zeta / sqrt(1 - zeta^2))") {
@@ -63,16 +65,16 @@ TEST_CASE("linear spring-dashpot: restitution equals exp(-pi zeta / sqrt(1 - zet
   const auto p = law.pair(meff);
   const double zeta = p.cn / (2 * std::sqrt(p.kn * meff));
   const double e_exact = std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta));
-  CHECK(e_exact == doctest::Approx(0.700).epsilon(2e-3));  // "e_n about 0.7" of the issue
+  CHECK(e_exact == pendular_test::approx(0.700).epsilon(2e-3));  // "e_n about 0.7" of the issue
   const double tc = M_PI / std::sqrt(p.kn / meff);
-  CHECK(collide(law, p, meff, 0.1, tc / 200000) == doctest::Approx(e_exact).epsilon(1e-5));
-  CHECK(collide(law, p, meff, 3.0, tc / 200000) == doctest::Approx(e_exact).epsilon(1e-5));
+  CHECK(collide(law, p, meff, 0.1, tc / 200000) == pendular_test::approx(e_exact).epsilon(1e-5));
+  CHECK(collide(law, p, meff, 3.0, tc / 200000) == pendular_test::approx(e_exact).epsilon(1e-5));
 
   // built from a restitution coefficient
   for (double e : {0.2, 0.5, 0.9}) {
     const force::linear_spring_dashpot<double> le(1e4, 0, damping_kind::restitution, e, 1.0);
     const auto q = le.pair(1e-3);
-    CHECK(collide(le, q, 1e-3, 1.0, M_PI * std::sqrt(1e-3 / 1e4) / 200000) == doctest::Approx(e).epsilon(1e-5));
+    CHECK(collide(le, q, 1e-3, 1.0, M_PI * std::sqrt(1e-3 / 1e4) / 200000) == pendular_test::approx(e).epsilon(1e-5));
   }
 }
 
@@ -92,17 +94,17 @@ TEST_CASE_TEMPLATE("Hertz-Mindlin: elastic force and stiffness by hand", T, floa
   const auto p = law.pair(R / 2, T(1e-11));
   const double Es = double(E) / (2 * (1 - 0.0625));
   const double kH = 4.0 / 3 * Es * std::sqrt(double(R) / 2);
-  CHECK(double(p.kH) == doctest::Approx(kH).epsilon(1e-5));
+  CHECK(double(p.kH) == pendular_test::approx(kH).epsilon(1e-5));
   const T d = T(1e-8);
-  CHECK(double(law(p, d, T(0)).elastic) == doctest::Approx(kH * std::pow(1e-8, 1.5)).epsilon(1e-4));
-  CHECK(double(law.energy(p, d)) == doctest::Approx(0.4 * kH * std::pow(1e-8, 2.5)).epsilon(1e-4));
+  CHECK(double(law(p, d, T(0)).elastic) == pendular_test::approx(kH * std::pow(1e-8, 1.5)).epsilon(1e-4));
+  CHECK(double(law.energy(p, d)) == pendular_test::approx(0.4 * kH * std::pow(1e-8, 2.5)).epsilon(1e-4));
   const double G = double(E) / (2 * 1.25), Gs = G / (2 * 1.75);
-  CHECK(double(law.tangential(p, d).kt) == doctest::Approx(8 * Gs * std::sqrt(double(R) / 2 * 1e-8)).epsilon(1e-4));
+  CHECK(double(law.tangential(p, d).kt) == pendular_test::approx(8 * Gs * std::sqrt(double(R) / 2 * 1e-8)).epsilon(1e-4));
   CHECK(law(p, T(-1e-8), T(-1)).elastic == T(0));
   CHECK(law(p, T(-1e-8), T(-1)).damping == T(0));
   // against a wall: twice the effective moduli
   const auto w = law.against_wall().pair(R, T(1e-11));
-  CHECK(double(w.kH) == doctest::Approx(4.0 / 3 * 2 * Es * std::sqrt(double(R))).epsilon(1e-5));
+  CHECK(double(w.kH) == pendular_test::approx(4.0 / 3 * 2 * Es * std::sqrt(double(R))).epsilon(1e-5));
 }
 
 TEST_CASE("Hertz-Mindlin: restitution equals the input e at any impact speed (Antypov & Elliott 2011)") {
@@ -113,7 +115,7 @@ TEST_CASE("Hertz-Mindlin: restitution equals the input e at any impact speed (An
     for (double v0 : {0.01, 1.0}) {
       // Hertz contact time ~ 3.21 (m*^2 / (kH^2 v0))^(1/5)
       const double tc = 3.21 * std::pow(meff * meff / (p.kH * p.kH * v0), 0.2);
-      CHECK(collide(law, p, meff, v0, tc / 40000) == doctest::Approx(e).epsilon(2e-5));
+      CHECK(collide(law, p, meff, v0, tc / 40000) == pendular_test::approx(e).epsilon(2e-5));
     }
   }
   CHECK_THROWS_AS(force::hertz_mindlin<double>(-1, 0.25, 0.5), invalid_parameter);
@@ -129,16 +131,16 @@ TEST_CASE_TEMPLATE("Coulomb friction: sticking spring, sliding at mu N, frame ro
   T f[3];
   // stick: one step of 1e-3 m/s for 1e-3 s -> xi = 1e-6 m; kt = 100: elastic 1e-4 N, dashpot 0.1*1e-3
   T w = fr(h, n, vt, T(1e-3), T(100), T(0.1), T(1), f);
-  CHECK(double(h.xi[0]) == doctest::Approx(1e-6).epsilon(1e-5));
-  CHECK(double(f[0]) == doctest::Approx(-(100 * 1e-6 + 0.1 * 1e-3)).epsilon(1e-5));
+  CHECK(double(h.xi[0]) == pendular_test::approx(1e-6).epsilon(1e-5));
+  CHECK(double(f[0]) == pendular_test::approx(-(100 * 1e-6 + 0.1 * 1e-3)).epsilon(1e-5));
   CHECK(f[1] == T(0));
   CHECK(w == T(0));
   // slide: load 1e-4 N -> limit 5e-5 N; spring scaled back to 5e-5 / 100 = 5e-7 m
   force::tangential_history<T> g;
   w = fr(g, n, vt, T(1e-3), T(100), T(0.1), T(1e-4), f);
-  CHECK(double(f[0]) == doctest::Approx(-5e-5).epsilon(1e-5));
-  CHECK(double(g.xi[0]) == doctest::Approx(5e-7).epsilon(1e-5));
-  CHECK(double(w) == doctest::Approx(5e-5 * 5e-7).epsilon(1e-4));
+  CHECK(double(f[0]) == pendular_test::approx(-5e-5).epsilon(1e-5));
+  CHECK(double(g.xi[0]) == pendular_test::approx(5e-7).epsilon(1e-5));
+  CHECK(double(w) == pendular_test::approx(5e-5 * 5e-7).epsilon(1e-4));
   // negative load (tension): no friction, spring released
   force::tangential_history<T> k;
   fr(k, n, vt, T(1e-3), T(100), T(0.1), T(-1), f);
@@ -151,9 +153,9 @@ TEST_CASE_TEMPLATE("Coulomb friction: sticking spring, sliding at mu N, frame ro
   const T n2[3] = {0, 0, 1};
   const T v0[3] = {0, 0, 0};
   fr(r, n2, v0, T(1e-3), T(100), T(0), T(1), f);
-  CHECK(double(r.xi[0]) == doctest::Approx(5e-7).epsilon(1e-5));
-  CHECK(double(r.xi[2]) == doctest::Approx(0).epsilon(1e-12));
-  CHECK(double(force::coulomb_friction<T>::energy(r, T(100))) == doctest::Approx(0.5 * 100 * 25e-14).epsilon(1e-4));
+  CHECK(double(r.xi[0]) == pendular_test::approx(5e-7).epsilon(1e-5));
+  CHECK(double(r.xi[2]) == 0.0);  // the normal part is projected out exactly (x - (x.n) n, n = e_z)
+  CHECK(double(force::coulomb_friction<T>::energy(r, T(100))) == pendular_test::approx(0.5 * 100 * 25e-14).epsilon(1e-4));
   // a spring lying exactly along the new normal has no tangential part: it is dropped, finite
   force::tangential_history<T> a;
   a.xi[2] = T(1e-20);
@@ -166,7 +168,7 @@ TEST_CASE_TEMPLATE("Coulomb friction: sticking spring, sliding at mu N, frame ro
   t.xi[0] = T(1e-6);
   t.xi[2] = T(1e-11);
   fr(t, n, v0, T(1e-3), T(100), T(0), T(1), f);
-  CHECK(double(t.xi[0]) == doctest::Approx(1e-6).epsilon(1e-6));
+  CHECK(double(t.xi[0]) == pendular_test::approx(1e-6).epsilon(1e-6));
   CHECK(t.xi[2] == T(0));
   CHECK_THROWS_AS(force::coulomb_friction<double>(-0.1), invalid_parameter);
 }

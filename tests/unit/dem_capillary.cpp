@@ -4,6 +4,8 @@
 // conserved to round-off over many ruptures.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/dem/lattice.hpp>
 #include <pendular/dem/simulation.hpp>
@@ -89,14 +91,14 @@ TEST_CASE("a bridge forms at contact, pulls with the Richefeu force, breaks at s
   CHECK(log.formed_at_contact);
   CHECK(log.samples > 100);
   CHECK(log.max_rel_err < 1e-12);
-  CHECK(log.s_break == doctest::Approx(s_rup).epsilon(2e-3));  // within one step of travel (2e-10 m)
+  CHECK(log.s_break == pendular_test::approx(s_rup).epsilon(2e-3));  // within one step of travel (2e-10 m)
   CHECK(sim.formations() == 1);
   CHECK(sim.ruptures() == 1);
   // liquid: V taken 3:1 from the films, returned 2:3 (radii)
   const auto& p = sim.spheres();
-  CHECK(p.film[0] == doctest::Approx(3e-12 - 0.75 * V + V * R1 / (R1 + R2)).epsilon(1e-12));
-  CHECK(p.film[1] == doctest::Approx(1e-12 - 0.25 * V + V * R2 / (R1 + R2)).epsilon(1e-12));
-  CHECK(sim.liquid_total() == doctest::Approx(4e-12).epsilon(1e-15));
+  CHECK(p.film[0] == pendular_test::approx(3e-12 - 0.75 * V + V * R1 / (R1 + R2)).epsilon(1e-12));
+  CHECK(p.film[1] == pendular_test::approx(1e-12 - 0.25 * V + V * R2 / (R1 + R2)).epsilon(1e-12));
+  CHECK(sim.liquid_total() == pendular_test::approx(4e-12).epsilon(1e-15));
 }
 
 TEST_CASE("irreversible bonds do not re-form; reversible ones do") {
@@ -129,7 +131,7 @@ TEST_CASE("bonds at preparation: every pair within the rupture distance (seed 00
   }
   sim.prepare();
   CHECK(sim.bridge_count() == 2);
-  CHECK(sim.liquid_total() == doctest::Approx(4e-12).epsilon(1e-15));
+  CHECK(sim.liquid_total() == pendular_test::approx(4e-12).epsilon(1e-15));
 }
 
 TEST_CASE("total liquid is conserved to round-off over many ruptures (wet periodic gas)") {
@@ -184,14 +186,14 @@ TEST_CASE("interaction records: geometry, force parts by hand, and the total equ
   CHECK(r.i == 0);
   CHECK(r.j == 1);
   CHECK(r.kind == dem::interaction_kind::contact_and_bridge);
-  CHECK(r.normal[1] == doctest::Approx(1.0));
-  CHECK(r.branch[1] == doctest::Approx(R1 + R2 - delta));
-  CHECK(r.gap == doctest::Approx(-delta).epsilon(1e-6));
-  CHECK(r.f_contact_n == doctest::Approx(1000 * delta).epsilon(1e-6));
-  CHECK(r.f_capillary == doctest::Approx(-2 * M_PI * gam * std::sqrt(R1 * R2)).epsilon(1e-12));
-  CHECK(r.volume == doctest::Approx(V));
+  CHECK(r.normal[1] == pendular_test::approx(1.0));
+  CHECK(r.branch[1] == pendular_test::approx(R1 + R2 - delta));
+  CHECK(r.gap == pendular_test::approx(-delta).epsilon(1e-6));
+  CHECK(r.f_contact_n == pendular_test::approx(1000 * delta).epsilon(1e-6));
+  CHECK(r.f_capillary == pendular_test::approx(-2 * M_PI * gam * std::sqrt(R1 * R2)).epsilon(1e-12));
+  CHECK(r.volume == pendular_test::approx(V));
   double f[3];
   r.total(f);
-  CHECK(f[1] == doctest::Approx(sim.spheres().fy[1]).epsilon(1e-12));
-  CHECK(-f[1] == doctest::Approx(sim.spheres().fy[0]).epsilon(1e-12));
+  CHECK(f[1] == pendular_test::approx(sim.spheres().fy[1]).epsilon(1e-12));
+  CHECK(-f[1] == pendular_test::approx(sim.spheres().fy[0]).epsilon(1e-12));
 }

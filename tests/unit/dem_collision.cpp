@@ -3,6 +3,8 @@
 // an incline (Coulomb), and the critical time-step check.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/core/error.hpp>
 #include <pendular/dem/lattice.hpp>
@@ -42,8 +44,8 @@ TEST_CASE("head-on collision: restitution of the linear spring-dashpot (exp(-pi 
     const auto& p = sim.spheres();
     CHECK(sim.contact_count() == 0);
     const double e = (p.vx[1] - p.vx[0]) / (2 * v);
-    CHECK(e == doctest::Approx(e_exact).epsilon(2e-3));
-    CHECK(p.vx[0] + p.vx[1] == doctest::Approx(0).epsilon(1e-12));  // momentum
+    CHECK(e == pendular_test::approx(e_exact).epsilon(2e-3));
+    CHECK(std::abs(p.vx[0] + p.vx[1]) <= 1e-12 * v);  // momentum, against the approach speed
   }
 }
 
@@ -91,7 +93,7 @@ TEST_CASE("a too-large time step is rejected with a clear error") {
   sim.add_sphere(x, v, R, rho);
   // dt_crit = 2 / sqrt(k / m*), m* = m / 2
   const double m = rho * 4.0 / 3 * M_PI * R * R * R;
-  CHECK(sim.critical_time_step() == doctest::Approx(2 / std::sqrt(1000 / (m / 2))).epsilon(1e-12));
+  CHECK(sim.critical_time_step() == pendular_test::approx(2 / std::sqrt(1000 / (m / 2))).epsilon(1e-12));
   try {
     sim.prepare();
     FAIL("no throw");
@@ -106,7 +108,7 @@ TEST_CASE("a too-large time step is rejected with a clear error") {
   dem::simulation<dem::model<hm>> sh(dem::model<hm>(h), open_box(0.01), 1e-6, 1e-4);
   sh.add_sphere(x, v, R, rho);
   const double G = 70e9 / 2.5;
-  CHECK(sh.critical_time_step() == doctest::Approx(M_PI * R * std::sqrt(rho / G) / (0.1631 * 0.25 + 0.8766)));
+  CHECK(sh.critical_time_step() == pendular_test::approx(M_PI * R * std::sqrt(rho / G) / (0.1631 * 0.25 + 0.8766)));
   CHECK_THROWS_AS(sh.prepare(), invalid_parameter);
 }
 
@@ -145,17 +147,17 @@ TEST_CASE("a block on an incline sticks below the friction angle and slides abov
   for (double dth : {2.0, 10.0}) {
     const double th = phi + dth * M_PI / 180;
     const auto above = incline(th, mu, true);
-    CHECK(above.accel == doctest::Approx(g * (std::sin(th) - mu * std::cos(th))).epsilon(1e-3));
+    CHECK(above.accel == pendular_test::approx(g * (std::sin(th) - mu * std::cos(th))).epsilon(1e-3));
   }
 }
 
 TEST_CASE("a sphere on an incline rolls (5/7 g sin theta) or slides and spins (g (sin - mu cos))") {
   const double g = 9.81, th = 20 * M_PI / 180;
   const auto roll = incline(th, 0.5, false);  // tan 20 deg = 0.36 < 7/2 mu
-  CHECK(roll.accel == doctest::Approx(5.0 / 7 * g * std::sin(th)).epsilon(2e-3));
+  CHECK(roll.accel == pendular_test::approx(5.0 / 7 * g * std::sin(th)).epsilon(2e-3));
   const double mu = 0.05;  // tan 20 deg > 7/2 mu: slides
   const auto slide = incline(th, mu, false);
-  CHECK(slide.accel == doctest::Approx(g * (std::sin(th) - mu * std::cos(th))).epsilon(2e-3));
+  CHECK(slide.accel == pendular_test::approx(g * (std::sin(th) - mu * std::cos(th))).epsilon(2e-3));
   CHECK(slide.omega_y > 0);
 }
 
@@ -176,7 +178,7 @@ TEST_CASE("head-on Hertz-Mindlin collision in the stepper: restitution e at two 
       sim.run(3000);
       const auto& p = sim.spheres();
       CHECK(sim.contact_count() == 0);
-      CHECK((p.vx[1] - p.vx[0]) / (2 * v) == doctest::Approx(e).epsilon(5e-3));
+      CHECK((p.vx[1] - p.vx[0]) / (2 * v) == pendular_test::approx(e).epsilon(5e-3));
     }
   }
 }

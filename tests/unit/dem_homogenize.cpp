@@ -3,6 +3,8 @@
 // sphere j and l = x_j - x_i, compression positive), kinds and volumes kept.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/dem/homogenize.hpp>
 #include <pendular/dem/simulation.hpp>
@@ -41,13 +43,14 @@ TEST_CASE("dem records become homogenize records with the same forces") {
   o.volume = 1e-6;
   const auto snap = h.result(o);
   const double l = 2 * R + gap, lc = 2 * R - 1e-6;
-  CHECK(snap.stress.capillary(0, 0) == doctest::Approx(fc_gap * l / o.volume).epsilon(1e-12));
-  CHECK(snap.stress.capillary(1, 1) == doctest::Approx(fc_contact * lc / o.volume).epsilon(1e-12));
-  CHECK(snap.stress.contact(1, 1) == doctest::Approx(fn_contact * lc / o.volume).epsilon(1e-9));
-  CHECK(snap.stress.contact(0, 0) == doctest::Approx(0.0));
-  CHECK(snap.stress.total(0, 1) == doctest::Approx(0.0));
+  CHECK(snap.stress.capillary(0, 0) == pendular_test::approx(fc_gap * l / o.volume).epsilon(1e-12));
+  CHECK(snap.stress.capillary(1, 1) == pendular_test::approx(fc_contact * lc / o.volume).epsilon(1e-12));
+  CHECK(snap.stress.contact(1, 1) == pendular_test::approx(fn_contact * lc / o.volume).epsilon(1e-9));
+  const double scale = std::abs(snap.stress.contact(1, 1));  // zero parts, against the stress
+  CHECK(std::abs(snap.stress.contact(0, 0)) <= 1e-12 * scale);
+  CHECK(std::abs(snap.stress.total(0, 1)) <= 1e-12 * scale);
   for (const auto& r : recs) {
-    CHECK(r.volume == doctest::Approx(V));  // each bridge took V from the films
+    CHECK(r.volume == pendular_test::approx(V));  // each bridge took V from the films
     CHECK(r.r1 == R);
     if (std::fabs(r.normal[0]) > 0.5) CHECK(r.kind == homogenize::interaction_kind::bridge);
     else CHECK(r.kind == homogenize::interaction_kind::contact_bridge);

@@ -6,6 +6,8 @@
 // against values computed by hand.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/dem/simulation.hpp>
 
@@ -43,7 +45,7 @@ TEST_CASE("a constant-suction bridge: volume from the meniscus, reservoir bookke
   sim.add_sphere(x1, v, R, 2500, 3e-12);
   sim.add_sphere(x2, v, R, 2500, 1e-12);
   sim.prepare();
-  CHECK(sim.cutoff() == doctest::Approx(2 * R + s_max));
+  CHECK(sim.cutoff() == pendular_test::approx(2 * R + s_max));
   auto& p = sim.spheres();
   bool approaching = true, formed = false;
   double worst_f = 0, worst_V = 0, s_break = -1;
@@ -73,9 +75,9 @@ TEST_CASE("a constant-suction bridge: volume from the meniscus, reservoir bookke
   CHECK(samples > 1000);
   CHECK(worst_f < 1e-12);
   CHECK(worst_V < 1e-12);
-  CHECK(s_break == doctest::Approx(s_max).epsilon(1e-3));
-  CHECK(sim.liquid_from_reservoir() == doctest::Approx(0).epsilon(1e-24));
+  CHECK(s_break == pendular_test::approx(s_max).epsilon(1e-3));
+  CHECK(std::abs(sim.liquid_from_reservoir()) <= 1e-24);  // m^3, against bridge volumes of 1e-14 or more
   CHECK(p.film[0] == 3e-12);  // films untouched
   CHECK(p.film[1] == 1e-12);
-  CHECK(sim.liquid_total() == doctest::Approx(4e-12).epsilon(1e-15));
+  CHECK(sim.liquid_total() == pendular_test::approx(4e-12).epsilon(1e-15));
 }

@@ -3,6 +3,8 @@
 // balances with damping, friction and gravity.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/dem/lattice.hpp>
 #include <pendular/dem/simulation.hpp>
@@ -42,8 +44,8 @@ TEST_CASE("a servo wall holds its target stress; a moving wall moves at its velo
     mean += sim.walls()[1].normal_force / n;
     floor_mean += sim.walls()[0].normal_force / n;
   }
-  CHECK(mean == doctest::Approx(sigma * A).epsilon(0.01));
-  CHECK(floor_mean == doctest::Approx(sigma * A).epsilon(0.01));  // no gravity: the floor carries the lid
+  CHECK(mean == pendular_test::approx(sigma * A).epsilon(0.01));
+  CHECK(floor_mean == pendular_test::approx(sigma * A).epsilon(0.01));  // no gravity: the floor carries the lid
   CHECK(sim.walls()[1].point[2] < 7.2e-3);                          // the lid came down
 
   // a moving wall: point(t) = point(0) + v t exactly (to round-off)
@@ -53,7 +55,7 @@ TEST_CASE("a servo wall holds its target stress; a moving wall moves at its velo
   s2.add_wall(dem::wall<double>::moving_plane(q, nd, vw));
   s2.prepare();
   s2.run(1000);
-  CHECK(s2.walls()[0].point[2] == doctest::Approx(15e-3 - 0.01 * 1000 * 2e-6).epsilon(1e-12));
+  CHECK(s2.walls()[0].point[2] == pendular_test::approx(15e-3 - 0.01 * 1000 * 2e-6).epsilon(1e-12));
 }
 
 TEST_CASE("energy ledger: a damped frictional column settling under gravity balances") {

@@ -2,6 +2,8 @@
 // distributions: E(n) = (1 + a:nn)/4pi, directional mean force f0 (1 + b:nn) n.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -99,9 +101,9 @@ TEST_CASE("uniform random directions: |D| -> 0 at the 1/sqrt(N) rate") {
     }
     rms_at[t] = std::sqrt(s2 / reps);
     CAPTURE(Ns[t]);
-    CHECK(rms_at[t] * std::sqrt(double(Ns[t])) == doctest::Approx(std::sqrt(37.5)).epsilon(0.1));
+    CHECK(rms_at[t] * std::sqrt(double(Ns[t])) == pendular_test::approx(std::sqrt(37.5)).epsilon(0.1));
   }
-  CHECK(rms_at[0] / rms_at[2] == doctest::Approx(10.0).epsilon(0.1));
+  CHECK(rms_at[0] / rms_at[2] == pendular_test::approx(10.0).epsilon(0.1));
 }
 
 TEST_CASE("force fabric: binned estimate recovers G = 2/5 b; tensor estimate for isotropic directions") {
@@ -116,12 +118,12 @@ TEST_CASE("force fabric: binned estimate recovers G = 2/5 b; tensor estimate for
     bins.add_all(rec);
     const auto s = bins.solid();
     CHECK(s.empty_fraction == 0.0);
-    CHECK(s.f0 == doctest::Approx(2.0).epsilon(0.01));
+    CHECK(s.f0 == pendular_test::approx(2.0).epsilon(0.01));
     CHECK((s.G - 0.4 * b).norm() < 0.01);
     // the water phase of the same directions as bridges
     h::directional_bins<double> wb(8);
     wb.add_all(records(ns, b, 2.0, h::interaction_kind::bridge));
-    CHECK(wb.water().f0 == doctest::Approx(-2.0).epsilon(0.01));
+    CHECK(wb.water().f0 == pendular_test::approx(-2.0).epsilon(0.01));
     CHECK((wb.water().G - 0.4 * b).norm() < 0.01);
     CHECK(wb.solid().f0 == 0.0);
   }
@@ -130,16 +132,16 @@ TEST_CASE("force fabric: binned estimate recovers G = 2/5 b; tensor estimate for
     h::fabric_accumulator<double> acc;
     acc.add_all(records(ns, b, 2.0, h::interaction_kind::contact));
     const auto f = acc.result().solid;
-    CHECK(f.f0 == doctest::Approx(2.0).epsilon(0.01));
+    CHECK(f.f0 == pendular_test::approx(2.0).epsilon(0.01));
     CHECK((f.G - 0.4 * b).norm() < 0.01);
-    CHECK(f.mean_half_branch == doctest::Approx(0.5));
+    CHECK(f.mean_half_branch == pendular_test::approx(0.5));
   }
   SUBCASE("solid-angle moments of the bins integrate the sphere") {
     h::directional_bins<double> bins(7);
     double om = 0;
     Eigen::Matrix3d nn = Eigen::Matrix3d::Zero();
     for (std::size_t k = 0; k < bins.bins(); ++k) om += bins.solid_angle(k);
-    CHECK(om == doctest::Approx(2 * 3.14159265358979323846).epsilon(1e-10));
+    CHECK(om == pendular_test::approx(2 * 3.14159265358979323846).epsilon(1e-10));
     (void)nn;
   }
 }
@@ -155,12 +157,12 @@ TEST_CASE("SFF with the tensor estimate is exact for equal branch lengths (Eq. 1
   o.n_particles = 25000;
   const auto s = hom.result(o);
   CHECK((s.sff_tensor.total - s.stress.total).norm() <= 1e-12 * s.stress.total.norm());
-  CHECK(s.sff_tensor.omega_s == doctest::Approx(4.0));
+  CHECK(s.sff_tensor.omega_s == pendular_test::approx(4.0));
   // Eq. 19-20 are then exact in the projection on the stress axes
-  CHECK(s.sff_tensor.q_est == doctest::Approx(s.sff_tensor.q13).epsilon(1e-10));
-  CHECK(s.sff_tensor.q_over_p_est == doctest::Approx(s.sff_tensor.q13 / s.sff_tensor.p_cont).epsilon(1e-10));
+  CHECK(s.sff_tensor.q_est == pendular_test::approx(s.sff_tensor.q13).epsilon(1e-10));
+  CHECK(s.sff_tensor.q_over_p_est == pendular_test::approx(s.sff_tensor.q13 / s.sff_tensor.p_cont).epsilon(1e-10));
   // Eq. 17 (p ~ p_cont) drops the second-order trace 2/15 tr(D G^T): close, not equal
-  CHECK(s.sff_tensor.p_cont == doctest::Approx(s.total.p).epsilon(0.05));
+  CHECK(s.sff_tensor.p_cont == pendular_test::approx(s.total.p).epsilon(0.05));
 }
 
 TEST_CASE("SFF with the binned estimate agrees with Love-Weber to second order in the anisotropies") {
@@ -191,7 +193,7 @@ TEST_CASE("SFF with the binned estimate agrees with Love-Weber to second order i
   }
   // second order: halving the anisotropy divides the discrepancy by about 4
   CHECK(err[0] / err[1] > 2.5);
-  CHECK(pred[0] / pred[1] == doctest::Approx(4.0));
+  CHECK(pred[0] / pred[1] == pendular_test::approx(4.0));
 }
 
 TEST_CASE_TEMPLATE("float records give the double answer", T, float) {

@@ -1,6 +1,8 @@
 // Readers (io.hpp) and state variables (state.hpp): hand-made inputs and error reports.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -38,9 +40,9 @@ TEST_CASE("CSV: total force split into normal and tangential; kinds inferred") {
   CHECK(s[0].skipped == 1);
   const auto& c = s[0].records[0];
   CHECK(c.kind == h::interaction_kind::contact);
-  CHECK(c.f_contact_n[2] == doctest::Approx(4));
-  CHECK(c.f_contact_t[0] == doctest::Approx(1));
-  CHECK(c.normal[2] == doctest::Approx(1));
+  CHECK(c.f_contact_n[2] == pendular_test::approx(4));
+  CHECK(c.f_contact_t[0] == pendular_test::approx(1));
+  CHECK(c.normal[2] == pendular_test::approx(1));
   CHECK(s[0].records[1].kind == h::interaction_kind::bridge);
 }
 
@@ -89,11 +91,11 @@ TEST_CASE("LAMMPS dump local: truncated block and triclinic box are reported") {
     std::istringstream in(head + box + ent + "1 2 1.0 -1 0 0 -3 0 0 0\n3 4 1.0 4.5 0 0 1 0 0 0\n");
     const auto s = h::io::read_lammps_local(in, "d.local", L);
     REQUIRE(s.size() == 1);
-    CHECK(s[0].volume == doctest::Approx(64));
-    CHECK(s[0].records[0].branch[0] == doctest::Approx(1));
-    CHECK(s[0].records[0].f_contact_n[0] == doctest::Approx(3));
+    CHECK(s[0].volume == pendular_test::approx(64));
+    CHECK(s[0].records[0].branch[0] == pendular_test::approx(1));
+    CHECK(s[0].records[0].f_contact_n[0] == pendular_test::approx(3));
     // minimum image: dx = 4.5 in a box of 4 -> l = -0.5
-    CHECK(s[0].records[1].branch[0] == doctest::Approx(-0.5));
+    CHECK(s[0].records[1].branch[0] == pendular_test::approx(-0.5));
   }
 }
 
@@ -115,22 +117,22 @@ TEST_CASE("coordination with and without rattlers, unbalanced force, saturation 
   pa.add(rec(3, 4, h::interaction_kind::bridge, -1));
   const auto s = pa.result();
   // contacts per particle 1,2,2,1,0: C = 3, N0 = 1, N1 = 2: Z = 6/5, Z_m = (6 - 2)/(5 - 3) = 2
-  CHECK(s.solid.Z == doctest::Approx(1.2));
-  CHECK(s.solid.Z_mech == doctest::Approx(2.0));
+  CHECK(s.solid.Z == pendular_test::approx(1.2));
+  CHECK(s.solid.Z_mech == pendular_test::approx(2.0));
   CHECK(s.solid.n0 == 1);
   CHECK(s.solid.n1 == 2);
   // bridges: 0,0,0,1,1: Z = 2/5, N0 = 3, N1 = 2 -> Z_m: no particle left -> 0
-  CHECK(s.water.Z == doctest::Approx(0.4));
+  CHECK(s.water.Z == pendular_test::approx(0.4));
   CHECK(s.water.Z_mech == 0.0);
   // resultants: p0 -2, p1 0, p2 0, p3 +2 + 1 (bridge pulls 3 towards 4: force on 3 = -(-1) = +1), p4 -1
-  CHECK(pa.resultant(3)(0) == doctest::Approx(3));
-  CHECK(pa.resultant(4)(0) == doctest::Approx(-1));
-  CHECK(s.mean_resultant == doctest::Approx((2 + 0 + 0 + 3 + 1) / 5.0));
-  CHECK(s.mean_interaction == doctest::Approx((2 + 2 + 2 + 1) / 4.0));
-  CHECK(s.unbalanced == doctest::Approx(1.2 / 1.75));
-  CHECK(h::solid_fraction(6.0, 10.0) == doctest::Approx(0.6));
-  CHECK(h::void_ratio(6.0, 10.0) == doctest::Approx(4.0 / 6));
-  CHECK(h::degree_of_saturation(0.4, 6.0, 10.0) == doctest::Approx(0.1));
+  CHECK(pa.resultant(3)(0) == pendular_test::approx(3));
+  CHECK(pa.resultant(4)(0) == pendular_test::approx(-1));
+  CHECK(s.mean_resultant == pendular_test::approx((2 + 0 + 0 + 3 + 1) / 5.0));
+  CHECK(s.mean_interaction == pendular_test::approx((2 + 2 + 2 + 1) / 4.0));
+  CHECK(s.unbalanced == pendular_test::approx(1.2 / 1.75));
+  CHECK(h::solid_fraction(6.0, 10.0) == pendular_test::approx(0.6));
+  CHECK(h::void_ratio(6.0, 10.0) == pendular_test::approx(4.0 / 6));
+  CHECK(h::degree_of_saturation(0.4, 6.0, 10.0) == pendular_test::approx(0.1));
   CHECK_THROWS_AS(h::degree_of_saturation(0.4, 10.0, 10.0), pendular::invalid_parameter);
   CHECK_THROWS_AS(h::solid_fraction(1.0, 0.0), pendular::invalid_parameter);
 }
@@ -165,5 +167,5 @@ TEST_CASE("no NaN: empty input, broken bridges, a single contact") {
   hom.add(r);
   s = hom.result(o);
   CHECK(finite(s));
-  CHECK(s.fabric.solid.mean_normal_force == doctest::Approx(3));
+  CHECK(s.fabric.solid.mean_normal_force == pendular_test::approx(3));
 }

@@ -2,6 +2,8 @@
 // decomposition, per-particle stresses, merge/reset, sign switch, invalid input.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -29,15 +31,15 @@ TEST_CASE_TEMPLATE("one contact with a bridge, by hand", T, float, double) {
   const auto s = acc.result(8.0);
   const double eps = std::is_same_v<T, float> ? 1e-6 : 1e-14;
   // (1/V) l_i F_j with V = 8
-  CHECK(s.contact(2, 2) == doctest::Approx(1.9 * 10 / 8).epsilon(eps));
-  CHECK(s.contact(2, 0) == doctest::Approx(1.9 * 2 / 8).epsilon(eps));
+  CHECK(s.contact(2, 2) == pendular_test::approx(1.9 * 10 / 8).epsilon(eps));
+  CHECK(s.contact(2, 0) == pendular_test::approx(1.9 * 2 / 8).epsilon(eps));
   CHECK(s.contact(0, 2) == 0.0);
-  CHECK(s.capillary(2, 2) == doctest::Approx(-1.9 * 3 / 8).epsilon(eps));
-  CHECK(s.viscous(2, 2) == doctest::Approx(1.9 * 0.5 / 8).epsilon(eps));
-  CHECK(s.total(2, 2) == doctest::Approx(1.9 * 7.5 / 8).epsilon(eps));
+  CHECK(s.capillary(2, 2) == pendular_test::approx(-1.9 * 3 / 8).epsilon(eps));
+  CHECK(s.viscous(2, 2) == pendular_test::approx(1.9 * 0.5 / 8).epsilon(eps));
+  CHECK(s.total(2, 2) == pendular_test::approx(1.9 * 7.5 / 8).epsilon(eps));
   CHECK((s.total - s.contact - s.capillary - s.viscous).norm() <= 1e-15 * s.total.norm());
   const auto inv = h::invariants<double>(s.total);
-  CHECK(inv.p == doctest::Approx(1.9 * 7.5 / 24).epsilon(eps));
+  CHECK(inv.p == pendular_test::approx(1.9 * 7.5 / 24).epsilon(eps));
   // tension-positive switch flips every tensor
   const auto t = acc.result(8.0, h::stress_sign::tension_positive);
   CHECK((t.total + s.total).norm() == 0.0);
@@ -45,11 +47,11 @@ TEST_CASE_TEMPLATE("one contact with a bridge, by hand", T, float, double) {
   // per-particle: interaction point at r1 + s/2 = 0.95 from x1; both particles get 0.95 n (x) F
   h::particle_stress_accumulator<T> ps(2);
   ps.add(r);
-  CHECK(ps.moment(0)(2, 2) == doctest::Approx(0.95 * 7.5).epsilon(eps));
-  CHECK(ps.moment(1)(2, 2) == doctest::Approx(0.95 * 7.5).epsilon(eps));
-  CHECK(ps.moment(0)(2, 0) == doctest::Approx(0.95 * 2).epsilon(eps));
+  CHECK(ps.moment(0)(2, 2) == pendular_test::approx(0.95 * 7.5).epsilon(eps));
+  CHECK(ps.moment(1)(2, 2) == pendular_test::approx(0.95 * 7.5).epsilon(eps));
+  CHECK(ps.moment(0)(2, 0) == pendular_test::approx(0.95 * 2).epsilon(eps));
   const double Vp = 4.0 / 3.0 * 3.14159265358979323846;
-  CHECK(ps.stress(1)(2, 2) == doctest::Approx(0.95 * 7.5 / Vp).epsilon(eps));
+  CHECK(ps.stress(1)(2, 2) == pendular_test::approx(0.95 * 7.5 / Vp).epsilon(eps));
 }
 
 namespace {
@@ -106,19 +108,19 @@ TEST_CASE("isotropically compressed FCC: equal diagonal, zero off-diagonal") {
   const double pc = 4 * std::sqrt(2.0) * f / (a * a), pw = -4 * g / (a * a);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      CHECK(s.stress.contact(i, j) == doctest::Approx(i == j ? pc : 0.0).scale(1.0).epsilon(1e-13));
-      CHECK(s.stress.capillary(i, j) == doctest::Approx(i == j ? pw : 0.0).scale(1.0).epsilon(1e-13));
+      CHECK(s.stress.contact(i, j) == pendular_test::approx(i == j ? pc : 0.0).scale(1.0).epsilon(1e-13));
+      CHECK(s.stress.capillary(i, j) == pendular_test::approx(i == j ? pw : 0.0).scale(1.0).epsilon(1e-13));
     }
-  CHECK(s.total.p == doctest::Approx(pc + pw).epsilon(1e-13));
-  CHECK(s.total.q == doctest::Approx(0.0).scale(1.0).epsilon(1e-12));
-  CHECK(s.fabric.solid.D.norm() == doctest::Approx(0.0).scale(1.0).epsilon(1e-13));
-  CHECK(s.fabric.water.D.norm() == doctest::Approx(0.0).scale(1.0).epsilon(1e-13));
-  CHECK(s.sff_tensor.omega_s == doctest::Approx(12.0));
-  CHECK(s.sff_tensor.omega_w == doctest::Approx(6.0));
-  CHECK(s.fabric.liquid_volume == doctest::Approx(0.01 * 3 * 4 * n * n * n));
+  CHECK(s.total.p == pendular_test::approx(pc + pw).epsilon(1e-13));
+  CHECK(s.total.q == pendular_test::approx(0.0).scale(1.0).epsilon(1e-12));
+  CHECK(s.fabric.solid.D.norm() == pendular_test::approx(0.0).scale(1.0).epsilon(1e-13));
+  CHECK(s.fabric.water.D.norm() == pendular_test::approx(0.0).scale(1.0).epsilon(1e-13));
+  CHECK(s.sff_tensor.omega_s == pendular_test::approx(12.0));
+  CHECK(s.sff_tensor.omega_w == pendular_test::approx(6.0));
+  CHECK(s.fabric.liquid_volume == pendular_test::approx(0.01 * 3 * 4 * n * n * n));
   // SFF is exact here (isotropic, equal branches): Eq. 17 terms
-  CHECK(s.sff_tensor.p_cont == doctest::Approx(pc).epsilon(1e-12));
-  CHECK(s.sff_tensor.p_cap == doctest::Approx(pw).epsilon(1e-12));
+  CHECK(s.sff_tensor.p_cont == pendular_test::approx(pc).epsilon(1e-12));
+  CHECK(s.sff_tensor.p_cap == pendular_test::approx(pw).epsilon(1e-12));
   // a lattice has 6 contact directions: most bins are empty and the binned estimate
   // (empty bins contribute zero) is not usable; it says so through empty_fraction
   CHECK(s.binned_solid.empty_fraction > 0.9);
@@ -235,14 +237,14 @@ TEST_CASE("rotating the input rotates every tensor") {
   CHECK(same(a.fabric.water.K, b.fabric.water.K));
   CHECK(same(a.sff_tensor.total, b.sff_tensor.total));
   // principal directions rotate (up to sign), invariants do not change
-  CHECK(a.total.p == doctest::Approx(b.total.p).epsilon(1e-12));
-  CHECK(a.total.q == doctest::Approx(b.total.q).epsilon(1e-12));
-  CHECK(a.total.lode == doctest::Approx(b.total.lode).epsilon(1e-9));
+  CHECK(a.total.p == pendular_test::approx(b.total.p).epsilon(1e-12));
+  CHECK(a.total.q == pendular_test::approx(b.total.q).epsilon(1e-12));
+  CHECK(a.total.lode == pendular_test::approx(b.total.lode).epsilon(1e-9));
   for (int k = 0; k < 3; ++k) {
-    CHECK(a.total.principal(k) == doctest::Approx(b.total.principal(k)).epsilon(1e-12));
-    CHECK(std::abs((Q * a.total.directions.col(k)).dot(b.total.directions.col(k))) == doctest::Approx(1.0).epsilon(1e-9));
+    CHECK(a.total.principal(k) == pendular_test::approx(b.total.principal(k)).epsilon(1e-12));
+    CHECK(std::abs((Q * a.total.directions.col(k)).dot(b.total.directions.col(k))) == pendular_test::approx(1.0).epsilon(1e-9));
   }
-  CHECK(a.sff_tensor.M_s == doctest::Approx(b.sff_tensor.M_s).epsilon(1e-9));
+  CHECK(a.sff_tensor.M_s == pendular_test::approx(b.sff_tensor.M_s).epsilon(1e-9));
   // (the binned estimate is not rotation invariant: its bins are fixed in space)
 }
 
@@ -267,14 +269,14 @@ TEST_CASE("per-particle stresses add up to the total; invalid volume throws") {
 TEST_CASE("invariants: triaxial compression and extension, Lode angle") {
   Eigen::Matrix3d s = Eigen::Vector3d(3, 1, 1).asDiagonal();
   auto i = h::invariants<double>(s);
-  CHECK(i.p == doctest::Approx(5.0 / 3));
-  CHECK(i.q == doctest::Approx(2.0));  // sigma1 - sigma3 in axisymmetry
-  CHECK(i.lode == doctest::Approx(0.0).scale(1.0));
-  CHECK(i.principal(0) == doctest::Approx(3.0));
-  CHECK(std::abs(i.directions(0, 0)) == doctest::Approx(1.0));
+  CHECK(i.p == pendular_test::approx(5.0 / 3));
+  CHECK(i.q == pendular_test::approx(2.0));  // sigma1 - sigma3 in axisymmetry
+  CHECK(i.lode == pendular_test::approx(0.0).scale(1.0));
+  CHECK(i.principal(0) == pendular_test::approx(3.0));
+  CHECK(std::abs(i.directions(0, 0)) == pendular_test::approx(1.0));
   s = Eigen::Vector3d(3, 3, 1).asDiagonal();
   i = h::invariants<double>(s);
-  CHECK(i.q == doctest::Approx(2.0));
-  CHECK(i.lode == doctest::Approx(3.14159265358979 / 3));
-  CHECK(i.stress_ratio() == doctest::Approx(2.0 / (7.0 / 3)));
+  CHECK(i.q == pendular_test::approx(2.0));
+  CHECK(i.lode == pendular_test::approx(3.14159265358979 / 3));
+  CHECK(i.stress_ratio() == pendular_test::approx(2.0 / (7.0 / 3)));
 }

@@ -3,6 +3,8 @@
 // and the Table 2 structure from data generated with it.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/theory/fit.hpp>
 #include <random>
@@ -36,15 +38,15 @@ TEST_CASE("noise-free data: every fit recovers its parameters to round-off") {
   for (double p : p_levels)
     for (double pcap : {-2e3, -9e3}) s.push_back({p, p - pcap, th::critical_deviator(c, p, p - pcap), th::critical_void_ratio(c, p, p - pcap)});
   const auto q = th::fit_stress_ratio(s);
-  CHECK(q.M_s.value == doctest::Approx(0.81).epsilon(1e-12));
-  CHECK(q.M_w.value == doctest::Approx(0.27).epsilon(1e-10));
+  CHECK(q.M_s.value == pendular_test::approx(0.81).epsilon(1e-12));
+  CHECK(q.M_w.value == pendular_test::approx(0.27).epsilon(1e-10));
   CHECK(q.M_s.std_error < 1e-12);
   const auto v = th::fit_specific_volume(s);
-  CHECK(v.Gamma_s.value == doctest::Approx(1.83).epsilon(1e-12));
-  CHECK(v.lambda_s.value == doctest::Approx(4e-3).epsilon(1e-9));
-  CHECK(v.lambda_w.value == doctest::Approx(0.035).epsilon(1e-9));
-  CHECK(th::fit_capillary_stress_ratio(s, 0.81).value == doctest::Approx(0.27).epsilon(1e-10));
-  CHECK(th::fit_lambda_w(s, 1.83, 4e-3).value == doctest::Approx(0.035).epsilon(1e-9));
+  CHECK(v.Gamma_s.value == pendular_test::approx(1.83).epsilon(1e-12));
+  CHECK(v.lambda_s.value == pendular_test::approx(4e-3).epsilon(1e-9));
+  CHECK(v.lambda_w.value == pendular_test::approx(0.035).epsilon(1e-9));
+  CHECK(th::fit_capillary_stress_ratio(s, 0.81).value == pendular_test::approx(0.27).epsilon(1e-10));
+  CHECK(th::fit_lambda_w(s, 1.83, 4e-3).value == pendular_test::approx(0.035).epsilon(1e-9));
   // Toll, two or more suctions
   const th::toll_csl<double> t{0.9, 0.35, 2.05, 0.045, 0.012};
   std::vector<th::toll_sample> ts;
@@ -52,11 +54,11 @@ TEST_CASE("noise-free data: every fit recovers its parameters to round-off") {
     for (double suc : {20e3, 200e3, 2e6})
       ts.push_back({pn, suc, th::critical_deviator(t, pn, suc), th::critical_specific_volume(t, pn, suc) - 1.0});
   const auto tf = th::fit_toll(ts);
-  CHECK(tf.M_a.value == doctest::Approx(0.9).epsilon(1e-12));
-  CHECK(tf.M_b.value == doctest::Approx(0.35).epsilon(1e-12));
-  CHECK(tf.Gamma_a.value == doctest::Approx(2.05).epsilon(1e-12));
-  CHECK(tf.lambda_a.value == doctest::Approx(0.045).epsilon(1e-10));
-  CHECK(tf.lambda_b.value == doctest::Approx(0.012).epsilon(1e-10));
+  CHECK(tf.M_a.value == pendular_test::approx(0.9).epsilon(1e-12));
+  CHECK(tf.M_b.value == pendular_test::approx(0.35).epsilon(1e-12));
+  CHECK(tf.Gamma_a.value == pendular_test::approx(2.05).epsilon(1e-12));
+  CHECK(tf.lambda_a.value == pendular_test::approx(0.045).epsilon(1e-10));
+  CHECK(tf.lambda_b.value == pendular_test::approx(0.012).epsilon(1e-10));
 }
 
 TEST_CASE("standard errors equal the textbook formulas") {
@@ -77,8 +79,8 @@ TEST_CASE("standard errors equal the textbook formulas") {
     rss += (y - beta * x) * (y - beta * x);
   }
   const auto e = th::fit_capillary_stress_ratio(s, 0.73);
-  CHECK(e.value == doctest::Approx(beta).epsilon(1e-12));
-  CHECK(e.std_error == doctest::Approx(std::sqrt(rss / 4.0) / std::sqrt(sxx)).epsilon(1e-10));
+  CHECK(e.value == pendular_test::approx(beta).epsilon(1e-12));
+  CHECK(e.std_error == pendular_test::approx(std::sqrt(rss / 4.0) / std::sqrt(sxx)).epsilon(1e-10));
 
   // simple linear regression (Eq. 14): se(slope) = s / sqrt(Sxx), se(icpt) = s sqrt(1/n + xbar^2/Sxx)
   const std::vector<th::bond_number_sample> b{{0.0, 0.731}, {0.1, 0.78}, {0.25, 0.86}, {0.4, 0.93}, {0.8, 1.14}, {1.2, 1.33}};
@@ -92,11 +94,11 @@ TEST_CASE("standard errors equal the textbook formulas") {
   for (auto& x : b) r2 += std::pow(x.M - icpt - slope * x.Bo, 2);
   const double sres = std::sqrt(r2 / (n - 2));
   const auto f = th::fit_bond_number(b);
-  CHECK(f.alpha_w.value == doctest::Approx(slope).epsilon(1e-12));
-  CHECK(f.M_s.value == doctest::Approx(icpt).epsilon(1e-12));
-  CHECK(f.alpha_w.std_error == doctest::Approx(sres / std::sqrt(Sxx)).epsilon(1e-10));
-  CHECK(f.M_s.std_error == doctest::Approx(sres * std::sqrt(1 / n + xb * xb / Sxx)).epsilon(1e-10));
-  CHECK(f.residual_std == doctest::Approx(sres).epsilon(1e-10));
+  CHECK(f.alpha_w.value == pendular_test::approx(slope).epsilon(1e-12));
+  CHECK(f.M_s.value == pendular_test::approx(icpt).epsilon(1e-12));
+  CHECK(f.alpha_w.std_error == pendular_test::approx(sres / std::sqrt(Sxx)).epsilon(1e-10));
+  CHECK(f.M_s.std_error == pendular_test::approx(sres * std::sqrt(1 / n + xb * xb / Sxx)).epsilon(1e-10));
+  CHECK(f.residual_std == pendular_test::approx(sres).epsilon(1e-10));
 }
 
 TEST_CASE("Monte Carlo: estimates are unbiased and the reported standard errors are right") {
@@ -123,8 +125,8 @@ TEST_CASE("Monte Carlo: estimates are unbiased and the reported standard errors 
   // se within 12 % (the sd of an sd estimate from 600 reps is ~3 %)
   CHECK(std::abs(mean - 0.73) < 4 * sd / std::sqrt(reps));
   CHECK(std::abs(meanw - 0.30) < 4 * sdw / std::sqrt(reps));
-  CHECK(sd / (se_sum / reps) == doctest::Approx(1.0).epsilon(0.12));
-  CHECK(sdw / (sew_sum / reps) == doctest::Approx(1.0).epsilon(0.12));
+  CHECK(sd / (se_sum / reps) == pendular_test::approx(1.0).epsilon(0.12));
+  CHECK(sdw / (sew_sum / reps) == pendular_test::approx(1.0).epsilon(0.12));
   // nominal 95 % (t with 22 dof: 93.6 %); binomial sd over 600 reps ~ 1 %
   CHECK(covered / double(reps) > 0.90);
   CHECK(covered / double(reps) < 0.97);

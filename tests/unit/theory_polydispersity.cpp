@@ -2,6 +2,8 @@
 // independent moment formulas and against large samples (fixed seeds).
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <pendular/theory/polydispersity.hpp>
 #include <random>
@@ -31,30 +33,30 @@ std::vector<double> draw(Dist dist, std::size_t n, unsigned long long seed) {
 
 TEST_CASE("monodisperse packings give s = 1 by every route") {
   const std::vector<double> d(1000, 2.5e-4);
-  CHECK(th::polydispersity_factor<double>(d) == doctest::Approx(1.0).epsilon(1e-14));
-  CHECK(th::polydispersity_factor_uniform(1e-3, 1e-3) == doctest::Approx(1.0).epsilon(1e-15));
-  CHECK(th::polydispersity_factor(th::uniform_moments(1e-3, 1e-3)) == doctest::Approx(1.0).epsilon(1e-14));
-  CHECK(th::polydispersity_factor(th::power_law_moments(1e-3, 1e-3, 3.0)) == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(th::polydispersity_factor<double>(d) == pendular_test::approx(1.0).epsilon(1e-14));
+  CHECK(th::polydispersity_factor_uniform(1e-3, 1e-3) == pendular_test::approx(1.0).epsilon(1e-15));
+  CHECK(th::polydispersity_factor(th::uniform_moments(1e-3, 1e-3)) == pendular_test::approx(1.0).epsilon(1e-14));
+  CHECK(th::polydispersity_factor(th::power_law_moments(1e-3, 1e-3, 3.0)) == pendular_test::approx(1.0).epsilon(1e-14));
   CHECK(th::polydispersity_factor_lognormal(0.0) == 1.0);
-  CHECK(th::polydispersity_factor(th::lognormal_moments(-7.0, 0.0)) == doctest::Approx(1.0).epsilon(1e-14));
+  CHECK(th::polydispersity_factor(th::lognormal_moments(-7.0, 0.0)) == pendular_test::approx(1.0).epsilon(1e-14));
   // narrow Weibull / gamma distributions tend to one size
-  CHECK(th::polydispersity_factor_weibull(1e4) == doctest::Approx(1.0).epsilon(1e-6));
-  CHECK(th::polydispersity_factor_gamma(1e7) == doctest::Approx(1.0).epsilon(1e-6));
+  CHECK(th::polydispersity_factor_weibull(1e4) == pendular_test::approx(1.0).epsilon(1e-6));
+  CHECK(th::polydispersity_factor_gamma(1e7) == pendular_test::approx(1.0).epsilon(1e-6));
 }
 
 TEST_CASE("uniform distribution from 0: s = 8/15 (seed 000), from the moments 2/3, 1/2, 2/5, 1/4") {
   // Hand: <d^k> = b^k / (k+1) on [0, b]; s = (2/3)(1/2)(2/5)/(1/4) = 8/15.
   const double hand = (2.0 / 3.0) * 0.5 * 0.4 / 0.25;
-  CHECK(hand == doctest::Approx(8.0 / 15.0).epsilon(1e-15));
-  CHECK(th::polydispersity_factor_uniform(0.0, 1.0) == doctest::Approx(8.0 / 15.0).epsilon(1e-15));
-  CHECK(th::polydispersity_factor_uniform(0.0, 3.7e-4) == doctest::Approx(8.0 / 15.0).epsilon(1e-15));
-  CHECK(th::polydispersity_factor(th::uniform_moments(0.0, 2.0)) == doctest::Approx(8.0 / 15.0).epsilon(1e-14));
+  CHECK(hand == pendular_test::approx(8.0 / 15.0).epsilon(1e-15));
+  CHECK(th::polydispersity_factor_uniform(0.0, 1.0) == pendular_test::approx(8.0 / 15.0).epsilon(1e-15));
+  CHECK(th::polydispersity_factor_uniform(0.0, 3.7e-4) == pendular_test::approx(8.0 / 15.0).epsilon(1e-15));
+  CHECK(th::polydispersity_factor(th::uniform_moments(0.0, 2.0)) == pendular_test::approx(8.0 / 15.0).epsilon(1e-14));
   // the limit d_min -> 0 is continuous: s - 8/15 = O(d_min / d_max)
   for (double x : {1e-2, 1e-4, 1e-6, 1e-8}) {
     const double s = th::polydispersity_factor_uniform(x, 1.0);
     CHECK(s > 8.0 / 15.0);
     CHECK(s - 8.0 / 15.0 < 2.0 * x);
-    CHECK(s == doctest::Approx(s_uniform_textbook(x, 1.0)).epsilon(1e-12));
+    CHECK(s == pendular_test::approx(s_uniform_textbook(x, 1.0)).epsilon(1e-12));
   }
 }
 
@@ -63,23 +65,23 @@ TEST_CASE("uniform closed form equals the textbook moments and rises monotonical
   for (int i = 1; i < 100; ++i) {
     const double x = i / 100.0;
     const double s = th::polydispersity_factor_uniform(x, 1.0);
-    if (x < 0.9) CHECK(s == doctest::Approx(s_uniform_textbook(x, 1.0)).epsilon(1e-12));
+    if (x < 0.9) CHECK(s == pendular_test::approx(s_uniform_textbook(x, 1.0)).epsilon(1e-12));
     CHECK(s > prev);
     CHECK(s < 1.0);
     prev = s;
   }
   // near d_min = d_max the textbook formula cancels; the closed form does not
-  CHECK(th::polydispersity_factor_uniform(1.0 - 1e-12, 1.0) == doctest::Approx(1.0).epsilon(1e-12));
+  CHECK(th::polydispersity_factor_uniform(1.0 - 1e-12, 1.0) == pendular_test::approx(1.0).epsilon(1e-12));
   // seed 001's size span d_max/d_min = 2 (Table 1)
-  CHECK(th::polydispersity_factor_uniform(600e-6, 1200e-6) == doctest::Approx(s_uniform_textbook(0.6, 1.2)).epsilon(1e-12));
+  CHECK(th::polydispersity_factor_uniform(600e-6, 1200e-6) == pendular_test::approx(s_uniform_textbook(0.6, 1.2)).epsilon(1e-12));
   // seed 000's statement: s from 8/15 to 1 as d_min rises from 0 to the mean m (b = 2m - a)
   const double m = 1.0;
-  CHECK(th::polydispersity_factor_uniform(0.0, 2 * m) == doctest::Approx(8.0 / 15.0));
-  CHECK(th::polydispersity_factor_uniform(m, m) == doctest::Approx(1.0));
+  CHECK(th::polydispersity_factor_uniform(0.0, 2 * m) == pendular_test::approx(8.0 / 15.0));
+  CHECK(th::polydispersity_factor_uniform(m, m) == pendular_test::approx(1.0));
   // the moments route agrees with the closed form (both in the library, different algebra)
   for (double x : {0.0, 0.1, 0.5, 0.999999})
     CHECK(th::polydispersity_factor(th::uniform_moments(x, 1.0)) ==
-          doctest::Approx(th::polydispersity_factor_uniform(x, 1.0)).epsilon(1e-12));
+          pendular_test::approx(th::polydispersity_factor_uniform(x, 1.0)).epsilon(1e-12));
 }
 
 TEST_CASE("uniform closed form against the sample estimate at large sample size") {
@@ -87,18 +89,18 @@ TEST_CASE("uniform closed form against the sample estimate at large sample size"
   for (double a : {0.0, 0.2, 0.5}) {
     const auto d = draw(std::uniform_real_distribution<double>(a, 1.0), 2'000'000, 42);
     const double s_sample = th::polydispersity_factor<double>(d);
-    CHECK(s_sample == doctest::Approx(th::polydispersity_factor_uniform(a, 1.0)).epsilon(1e-3));
+    CHECK(s_sample == pendular_test::approx(th::polydispersity_factor_uniform(a, 1.0)).epsilon(1e-3));
   }
 }
 
 TEST_CASE("lognormal: s = exp(-11 sigma^2 / 4), independent of mu, against moments and samples") {
   for (double sigma : {0.1, 0.3, 0.5}) {
     const double closed = std::exp(-11.0 * sigma * sigma / 4.0);
-    CHECK(th::polydispersity_factor_lognormal(sigma) == doctest::Approx(closed).epsilon(1e-15));
-    CHECK(th::polydispersity_factor(th::lognormal_moments(-8.0, sigma)) == doctest::Approx(closed).epsilon(1e-12));
-    CHECK(th::polydispersity_factor(th::lognormal_moments(3.0, sigma)) == doctest::Approx(closed).epsilon(1e-12));
+    CHECK(th::polydispersity_factor_lognormal(sigma) == pendular_test::approx(closed).epsilon(1e-15));
+    CHECK(th::polydispersity_factor(th::lognormal_moments(-8.0, sigma)) == pendular_test::approx(closed).epsilon(1e-12));
+    CHECK(th::polydispersity_factor(th::lognormal_moments(3.0, sigma)) == pendular_test::approx(closed).epsilon(1e-12));
     const auto d = draw(std::lognormal_distribution<double>(std::log(1e-3), sigma), 2'000'000, 7);
-    CHECK(th::polydispersity_factor<double>(d) == doctest::Approx(closed).epsilon(3e-3));
+    CHECK(th::polydispersity_factor<double>(d) == pendular_test::approx(closed).epsilon(3e-3));
   }
   // 8/15 is not a lower bound for other distributions
   CHECK(th::polydispersity_factor_lognormal(1.0) < 8.0 / 15.0);
@@ -107,26 +109,26 @@ TEST_CASE("lognormal: s = exp(-11 sigma^2 / 4), independent of mu, against momen
 TEST_CASE("Weibull and gamma closed forms against large samples") {
   for (double shape : {1.5, 3.0, 8.0}) {
     const double closed = th::polydispersity_factor_weibull(shape);
-    CHECK(th::polydispersity_factor(th::weibull_moments(2e-4, shape)) == doctest::Approx(closed).epsilon(1e-12));
+    CHECK(th::polydispersity_factor(th::weibull_moments(2e-4, shape)) == pendular_test::approx(closed).epsilon(1e-12));
     const auto d = draw(std::weibull_distribution<double>(shape, 2e-4), 2'000'000, 11);
-    CHECK(th::polydispersity_factor<double>(d) == doctest::Approx(closed).epsilon(3e-3));
+    CHECK(th::polydispersity_factor<double>(d) == pendular_test::approx(closed).epsilon(3e-3));
   }
   for (double k : {2.0, 5.0, 20.0}) {
     const double closed = th::polydispersity_factor_gamma(k);
-    CHECK(th::polydispersity_factor(th::gamma_moments(k, 1e-4)) == doctest::Approx(closed).epsilon(1e-12));
+    CHECK(th::polydispersity_factor(th::gamma_moments(k, 1e-4)) == pendular_test::approx(closed).epsilon(1e-12));
     const auto d = draw(std::gamma_distribution<double>(k, 1e-4), 2'000'000, 13);
-    CHECK(th::polydispersity_factor<double>(d) == doctest::Approx(closed).epsilon(3e-3));
+    CHECK(th::polydispersity_factor<double>(d) == pendular_test::approx(closed).epsilon(3e-3));
   }
   // exponential = Weibull(1) = gamma(1): the two closed forms must agree
-  CHECK(th::polydispersity_factor_weibull(1.0) == doctest::Approx(th::polydispersity_factor_gamma(1.0)).epsilon(1e-12));
+  CHECK(th::polydispersity_factor_weibull(1.0) == pendular_test::approx(th::polydispersity_factor_gamma(1.0)).epsilon(1e-12));
   // hand: exponential <d^k> = Gamma(1 + k) (unit scale)
   const double hand = std::tgamma(1.5) * 1.0 * std::tgamma(2.5) / 6.0;
-  CHECK(th::polydispersity_factor_gamma(1.0) == doctest::Approx(hand).epsilon(1e-12));
+  CHECK(th::polydispersity_factor_gamma(1.0) == pendular_test::approx(hand).epsilon(1e-12));
 }
 
 TEST_CASE("power law d^-alpha on [a, b]: uniform by number (0) and by volume (3), continuous at log cases") {
   CHECK(th::polydispersity_factor(th::power_law_moments(0.3, 1.0, 0.0)) ==
-        doctest::Approx(th::polydispersity_factor_uniform(0.3, 1.0)).epsilon(1e-12));
+        pendular_test::approx(th::polydispersity_factor_uniform(0.3, 1.0)).epsilon(1e-12));
   // alpha = 3 sampled by inverse CDF: d = (a^-2 - u (a^-2 - b^-2))^(-1/2)
   const double a = 0.5, b = 1.0;
   std::mt19937_64 rng(99);
@@ -134,14 +136,14 @@ TEST_CASE("power law d^-alpha on [a, b]: uniform by number (0) and by volume (3)
   std::vector<double> d(2'000'000);
   for (auto& x : d) x = 1.0 / std::sqrt(1.0 / (a * a) - u(rng) * (1.0 / (a * a) - 1.0 / (b * b)));
   const double closed3 = th::polydispersity_factor(th::power_law_moments(a, b, 3.0));
-  CHECK(th::polydispersity_factor<double>(d) == doctest::Approx(closed3).epsilon(1e-3));
+  CHECK(th::polydispersity_factor<double>(d) == pendular_test::approx(closed3).epsilon(1e-3));
   // hand: alpha = 3 on [1/2, 1] has <d> = int d^-2 / int d^-3 = 1 / 1.5 = 2/3
-  CHECK(th::power_law_moments(a, b, 3.0).m_one == doctest::Approx(2.0 / 3.0).epsilon(1e-12));
+  CHECK(th::power_law_moments(a, b, 3.0).m_one == pendular_test::approx(2.0 / 3.0).epsilon(1e-12));
   // the integrals switch to logarithms at alpha = 1, 1.5, 2, 2.5, 4: no jump
   for (double al : {1.0, 1.5, 2.0, 2.5, 4.0}) {
     const double s0 = th::polydispersity_factor(th::power_law_moments(0.2, 1.0, al));
-    CHECK(th::polydispersity_factor(th::power_law_moments(0.2, 1.0, al + 1e-9)) == doctest::Approx(s0).epsilon(1e-7));
-    CHECK(th::polydispersity_factor(th::power_law_moments(0.2, 1.0, al - 1e-9)) == doctest::Approx(s0).epsilon(1e-7));
+    CHECK(th::polydispersity_factor(th::power_law_moments(0.2, 1.0, al + 1e-9)) == pendular_test::approx(s0).epsilon(1e-7));
+    CHECK(th::polydispersity_factor(th::power_law_moments(0.2, 1.0, al - 1e-9)) == pendular_test::approx(s0).epsilon(1e-7));
   }
 }
 
@@ -149,9 +151,9 @@ TEST_CASE("weighted (bidisperse) samples and general properties") {
   // 50/50 by number of d = 1 and d = 2: hand moments
   const std::vector<double> d{1.0, 2.0}, w{1.0, 1.0};
   const double hand = 0.5 * (1 + std::sqrt(2.0)) * 1.5 * 0.5 * (1 + std::pow(2.0, 1.5)) / (0.5 * (1 + 8));
-  CHECK(th::polydispersity_factor<double>(d, w) == doctest::Approx(hand).epsilon(1e-14));
+  CHECK(th::polydispersity_factor<double>(d, w) == pendular_test::approx(hand).epsilon(1e-14));
   // counts or fractions: only ratios matter
-  CHECK(th::polydispersity_factor<double>(d, std::vector<double>{0.3, 0.3}) == doctest::Approx(hand).epsilon(1e-14));
+  CHECK(th::polydispersity_factor<double>(d, std::vector<double>{0.3, 0.3}) == pendular_test::approx(hand).epsilon(1e-14));
   // scale invariance and 0 < s <= 1 for arbitrary samples
   std::mt19937_64 rng(5);
   std::lognormal_distribution<double> ln(0.0, 1.0);
@@ -162,16 +164,16 @@ TEST_CASE("weighted (bidisperse) samples and general properties") {
     CHECK(s > 0.0);
     CHECK(s <= 1.0);
     for (auto& v : x) v *= 1e-6;
-    CHECK(th::polydispersity_factor<double>(x) == doctest::Approx(s).epsilon(1e-13));
+    CHECK(th::polydispersity_factor<double>(x) == pendular_test::approx(s).epsilon(1e-13));
   }
 }
 
 TEST_CASE("float instantiation") {
   const std::vector<float> d(100, 1e-3f);
-  CHECK(th::polydispersity_factor<float>(d) == doctest::Approx(1.0).epsilon(1e-6));
-  CHECK(th::polydispersity_factor_uniform(0.0f, 1.0f) == doctest::Approx(8.0 / 15.0).epsilon(1e-6));
-  CHECK(th::polydispersity_factor_uniform(0.25f, 1.0f) == doctest::Approx(th::polydispersity_factor_uniform(0.25, 1.0)).epsilon(1e-6));
-  CHECK(th::polydispersity_factor_lognormal(0.3f) == doctest::Approx(std::exp(-11 * 0.09 / 4)).epsilon(1e-6));
+  CHECK(th::polydispersity_factor<float>(d) == pendular_test::approx(1.0).epsilon(1e-6));
+  CHECK(th::polydispersity_factor_uniform(0.0f, 1.0f) == pendular_test::approx(8.0 / 15.0).epsilon(1e-6));
+  CHECK(th::polydispersity_factor_uniform(0.25f, 1.0f) == pendular_test::approx(th::polydispersity_factor_uniform(0.25, 1.0)).epsilon(1e-6));
+  CHECK(th::polydispersity_factor_lognormal(0.3f) == pendular_test::approx(std::exp(-11 * 0.09 / 4)).epsilon(1e-6));
 }
 
 TEST_CASE("out-of-domain input is rejected with a named error") {

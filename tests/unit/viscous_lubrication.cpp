@@ -3,6 +3,8 @@
 // overlap, agreement of the two forms for equal spheres, float vs double.
 #include <doctest/doctest.h>
 
+#include "../approx.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -17,12 +19,12 @@ TEST_CASE("seed 001 lubrication by hand") {
   // f = -(3/2) pi (1e-6) (1) (-0.1) / (1e-5) = +0.0471238898 N (repulsive: it resists the approach)
   const lubrication<double> law(1.0, 1e-6);
   const auto p = law.pair(1e-3, 1e-3);
-  CHECK(law(p, 9e-6, -0.1) == doctest::Approx(1.5 * M_PI * 1e-6 * 0.1 / 1e-5).epsilon(1e-14));
-  CHECK(law(p, 9e-6, +0.1) == doctest::Approx(-1.5 * M_PI * 1e-6 * 0.1 / 1e-5).epsilon(1e-14));  // resists separation
+  CHECK(law(p, 9e-6, -0.1) == pendular_test::approx(1.5 * M_PI * 1e-6 * 0.1 / 1e-5).epsilon(1e-14));
+  CHECK(law(p, 9e-6, +0.1) == pendular_test::approx(-1.5 * M_PI * 1e-6 * 0.1 / 1e-5).epsilon(1e-14));  // resists separation
   CHECK(law(p, 9e-6, 0.0) == 0.0);
   // unequal spheres use R1 R2 (R = sqrt(R1 R2))
   const auto q = law.pair(1e-3, 4e-3);
-  CHECK(law(q, 0.0, -1.0) == doctest::Approx(1.5 * M_PI * 4e-6 / 1e-6).epsilon(1e-14));
+  CHECK(law(q, 0.0, -1.0) == pendular_test::approx(1.5 * M_PI * 4e-6 / 1e-6).epsilon(1e-14));
 }
 
 TEST_CASE("seed 001 lubrication: continuous at contact, bounded by its contact value in overlap") {
@@ -31,7 +33,7 @@ TEST_CASE("seed 001 lubrication: continuous at contact, bounded by its contact v
   const double v = -0.3;
   const double contact = law(p, 0.0, v);
   CHECK(std::isfinite(contact));
-  CHECK(law(p, 1e-18, v) == doctest::Approx(contact).epsilon(1e-11));
+  CHECK(law(p, 1e-18, v) == pendular_test::approx(contact).epsilon(1e-11));
   CHECK(law(p, -1e-18, v) == contact);
   CHECK(law(p, -1e-4, v) == contact);  // Eq. 10: the overlap value
   double prev = contact;
@@ -50,11 +52,11 @@ TEST_CASE("clamped Reynolds form: continuous at s_min, equal to seed 001 for equ
   const auto pr = rey.pair(R, R);
   const auto ps = seed.pair(R, R);
   // 6 pi eta R*^2 = (3/2) pi eta R^2 for R* = R/2
-  CHECK(pr.c == doctest::Approx(ps.c).epsilon(1e-14));
-  CHECK(rey(pr, 1e-3, -1.0) == doctest::Approx(seed(ps, 1e-3 - s0, -1.0)).epsilon(1e-14));
-  CHECK(rey(pr, std::nextafter(s0, 1.0), -1.0) == doctest::Approx(rey(pr, s0, -1.0)).epsilon(1e-12));
+  CHECK(pr.c == pendular_test::approx(ps.c).epsilon(1e-14));
+  CHECK(rey(pr, 1e-3, -1.0) == pendular_test::approx(seed(ps, 1e-3 - s0, -1.0)).epsilon(1e-14));
+  CHECK(rey(pr, std::nextafter(s0, 1.0), -1.0) == pendular_test::approx(rey(pr, s0, -1.0)).epsilon(1e-12));
   CHECK(rey(pr, -0.5 * R, -1.0) == rey(pr, s0, -1.0));
-  CHECK(rey(pr, 0.0, -1.0) == doctest::Approx(6 * M_PI * eta * R * R / 4 / s0).epsilon(1e-14));
+  CHECK(rey(pr, 0.0, -1.0) == pendular_test::approx(6 * M_PI * eta * R * R / 4 / s0).epsilon(1e-14));
 }
 
 TEST_CASE_TEMPLATE("float agrees with double, batch equals scalar", T, float, double) {
@@ -72,7 +74,7 @@ TEST_CASE_TEMPLATE("float agrees with double, batch equals scalar", T, float, do
   for (int i = 0; i < 50; ++i) {
     CHECK(f[i] == law(pairs[i], s[i], v[i]));
     const double fd = ld(ld.pair(5e-4, 5e-4 * (1 + i % 3)), double(s[i]), double(v[i]));
-    CHECK(double(f[i]) == doctest::Approx(fd).epsilon(2e-6));
+    CHECK(std::abs(double(f[i]) - fd) <= 2e-6 * std::abs(fd));  // fd = 0 at v = 0: exactly 0
   }
 }
 
