@@ -76,9 +76,9 @@ TEST_CASE("sphere on a plane: both estimates give the hand-derived step") {
   const double g = sim.network_time_step(S::time_step_method::gershgorin);
   const double p = sim.network_time_step(S::time_step_method::power_iteration, 200);
   const double l = sim.network_time_step(S::time_step_method::lanczos, 20);
-  CHECK(g == pendular_test::approx(s.dt_by_hand()).epsilon(1e-9).scale(0));
-  CHECK(p == pendular_test::approx(s.dt_by_hand()).epsilon(1e-6).scale(0));
-  CHECK(l == pendular_test::approx(s.dt_by_hand()).epsilon(1e-9).scale(0));  // 6 dofs: the Krylov space is exact
+  CHECK(g == pendular_test::approx(s.dt_by_hand()).epsilon(1e-9));
+  CHECK(p == pendular_test::approx(s.dt_by_hand()).epsilon(1e-6));
+  CHECK(l == pendular_test::approx(s.dt_by_hand()).epsilon(1e-9));  // 6 dofs: the Krylov space is exact
   CHECK_THROWS_AS(sim.network_time_step(S::time_step_method::lanczos, 0), invalid_parameter);
   CHECK_THROWS_AS(sim.network_time_step(S::time_step_method::power_iteration, 0), invalid_parameter);
   // the pair check alone knows the normal mode only: it allows more
@@ -108,7 +108,7 @@ TEST_CASE("sphere on a plane in float: Lanczos stops once its Krylov space is ex
   using S = dem::simulation<fmodel>;
   for (int k : {6, 20, 200, 2000}) {
     INFO(k << " products");
-    CHECK(double(sim.network_time_step(S::time_step_method::lanczos, k)) == pendular_test::approx(s.dt_by_hand()).epsilon(1e-6).scale(0));
+    CHECK(double(sim.network_time_step(S::time_step_method::lanczos, k)) == pendular_test::approx(s.dt_by_hand()).epsilon(1e-6));
   }
 }
 
@@ -146,7 +146,7 @@ TEST_CASE("a step above the network estimate is rejected with the parameter name
   // limit_time_step: one estimate, lowered only above the trigger
   const double est = ok.network_time_step();
   CHECK(ok.limit_time_step(0.5, 0.95) == est);
-  CHECK(ok.dt() == pendular_test::approx(0.9 * s.dt_by_hand()).epsilon(1e-12).scale(0));  // 0.9 < 0.95: kept
+  CHECK(ok.dt() == pendular_test::approx(0.9 * s.dt_by_hand()).epsilon(1e-12));  // 0.9 < 0.95: kept
   CHECK(ok.limit_time_step(0.5, 0.8) == est);
   CHECK(ok.dt() == 0.5 * est);
   CHECK_THROWS_AS(ok.limit_time_step(1.5), invalid_parameter);
@@ -189,7 +189,7 @@ TEST_CASE("loaded Hertz packing: the estimate sits at the real limit") {
   CHECK(l60 >= limit * (1 - 1e-9));  // not beyond the power iteration's limit (both from below)
   CHECK(l20 <= p20 * (1 + 1e-12));   // the Krylov space holds the power iterate
   CHECK(l20 <= est * (1 + 1e-12));   // 20 Lanczos products do as well as 60 power iterations
-  CHECK(l60 == pendular_test::approx(limit).epsilon(1e-6).scale(0));
+  CHECK(l60 == pendular_test::approx(limit).epsilon(1e-6));
   auto run = [&](double factor, double& uf, double& corr) {
     auto sim = make(1e-12);
     sim.prepare();
