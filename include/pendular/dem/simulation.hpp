@@ -327,13 +327,14 @@ class simulation {
         }
       };
       // a fixed pseudo-random start
-      std::vector<T> y(6 * N), z(6 * N);
+      std::vector<T> y(6 * N);
       std::uint64_t st = 0x9e3779b97f4a7c15ull;
       for (auto& v : y) {
         st = st * 6364136223846793005ull + 1442695040888963407ull;
         v = T(static_cast<double>(st >> 11) * 0x1.0p-53 - 0.5);
       }
       if (method == time_step_method::lanczos) return lanczos_largest(apply, y, iterations);
+      std::vector<T> z(6 * N);
       T lam = T(0);
       for (int it = 0; it < iterations; ++it) {
         T yy = T(0);
@@ -1125,26 +1126,33 @@ class simulation {
       G.vt0[q] = vt0;
       G.vt1[q] = vt1;
       G.vt2[q] = vt2;
-      G.xn0[q] = x0;
-      G.xn1[q] = x1;
-      G.xn2[q] = x2;
-      // tangential dashpot dissipation: power of the non-spring part
-      G.dp[q] = ((f0 - e0) * vt0 + (f1 - e1) * vt1 + (f2 - e2) * vt2) * dt;
       G.slip[q] = T(0);
-      const T fn = G.fn[q];
-      G.F0[q] = fn * n0 + f0;
-      G.F1[q] = fn * n1 + f1;
-      G.F2[q] = fn * n2 + f2;
-      // torques: -a (n x ft) on both spheres
-      const T c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
-      const T ri = G.ri[q], rj = G.rj[q];
-      G.ti0[q] = ri * c0;
-      G.ti1[q] = ri * c1;
-      G.ti2[q] = ri * c2;
-      G.tj0[q] = rj * c0;
-      G.tj1[q] = rj * c1;
-      G.tj2[q] = rj * c2;
+      store_tangential(G, q, n0, n1, n2, vt0, vt1, vt2, x0, x1, x2, e0, e1, e2, f0, f1, f2, dt);
     }
+  }
+  // What pass 3 leaves for pair q: the spring x after the step, the dashpot's
+  // dissipation (the power of f - e, e = -k_t x the spring force), the total force on
+  // j and the torques -R (n x f) on both spheres. Shared by the vectorised common case
+  // and the rare pairs (tangential_outputs); inlined, so the loop still vectorises.
+  PENDULAR_INLINE static void store_tangential(block_arrays& G, std::size_t q, T n0, T n1, T n2, T vt0, T vt1,
+                                               T vt2, T x0, T x1, T x2, T e0, T e1, T e2, T f0, T f1,
+                                               T f2, T dt) noexcept {
+    G.xn0[q] = x0;
+    G.xn1[q] = x1;
+    G.xn2[q] = x2;
+    G.dp[q] = ((f0 - e0) * vt0 + (f1 - e1) * vt1 + (f2 - e2) * vt2) * dt;
+    const T fn = G.fn[q];
+    G.F0[q] = fn * n0 + f0;
+    G.F1[q] = fn * n1 + f1;
+    G.F2[q] = fn * n2 + f2;
+    const T c0 = n1 * f2 - n2 * f1, c1 = n2 * f0 - n0 * f2, c2 = n0 * f1 - n1 * f0;
+    const T ri = G.ri[q], rj = G.rj[q];
+    G.ti0[q] = ri * c0;
+    G.ti1[q] = ri * c1;
+    G.ti2[q] = ri * c2;
+    G.tj0[q] = rj * c0;
+    G.tj1[q] = rj * c1;
+    G.tj2[q] = rj * c2;
   }
   // Minimum image along one axis: positions are wrapped at each rebuild and move less
   // than the skin in between, so one period of correction suffices; d -/+ L is exactly
@@ -1158,25 +1166,9 @@ class simulation {
   }
   // The outputs of pass 3 for pair q from the law's spring xi and force ft.
   static void tangential_outputs(block_arrays& G, std::size_t q, const T xi[3], const T ft[3], T dt) noexcept {
-    const T n0 = G.n0[q], n1 = G.n1[q], n2 = G.n2[q];
     const T kt = G.kt[q];
-    G.xn0[q] = xi[0];
-    G.xn1[q] = xi[1];
-    G.xn2[q] = xi[2];
-    const T xs0 = -kt * xi[0], xs1 = -kt * xi[1], xs2 = -kt * xi[2];
-    G.dp[q] = ((ft[0] - xs0) * G.vt0[q] + (ft[1] - xs1) * G.vt1[q] + (ft[2] - xs2) * G.vt2[q]) * dt;
-    const T fn = G.fn[q];
-    G.F0[q] = fn * n0 + ft[0];
-    G.F1[q] = fn * n1 + ft[1];
-    G.F2[q] = fn * n2 + ft[2];
-    const T c0 = n1 * ft[2] - n2 * ft[1], c1 = n2 * ft[0] - n0 * ft[2], c2 = n0 * ft[1] - n1 * ft[0];
-    const T ri = G.ri[q], rj = G.rj[q];
-    G.ti0[q] = ri * c0;
-    G.ti1[q] = ri * c1;
-    G.ti2[q] = ri * c2;
-    G.tj0[q] = rj * c0;
-    G.tj1[q] = rj * c1;
-    G.tj2[q] = rj * c2;
+    store_tangential(G, q, G.n0[q], G.n1[q], G.n2[q], G.vt0[q], G.vt1[q], G.vt2[q], xi[0], xi[1], xi[2], -kt * xi[0],
+                     -kt * xi[1], -kt * xi[2], ft[0], ft[1], ft[2], dt);
   }
 
   void compute_forces() {
