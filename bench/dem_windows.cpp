@@ -42,7 +42,8 @@ void run(std::size_t windows, std::size_t window, window_series& out) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.seconds[w] = std::min(out.seconds[w], t);
     out.contacts[w] = c / double(window);
-    // bridge_count() counts every live bridge, those in contact included
+    // bridge_count() counts every live bridge, those in contact included, and here
+    // every contact has one (films of 1e-11 m^3 a sphere, 1e-12 m^3 a bridge)
     out.stretched[w] = M::has_capillary ? (b - c) / double(window) : 0.0;
   }
 }
