@@ -64,6 +64,12 @@ std::size_t option(int argc, char** argv, const char* name, std::size_t fallback
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], "--reps=", 7) != 0 && std::strncmp(argv[i], "--window=", 9) != 0 &&
+        std::strncmp(argv[i], "--windows=", 10) != 0) {
+      std::fprintf(stderr, "usage: dem_windows [--reps=N] [--window=N] [--windows=N]\n");
+      return 2;
+    }
   const std::size_t reps = option(argc, argv, "--reps=", 3), window = option(argc, argv, "--window=", 1000),
                     windows = option(argc, argv, "--windows=", 20);
   const double inf = std::numeric_limits<double>::infinity();

@@ -1,6 +1,6 @@
 // tests/approx.hpp -- a relative doctest::Approx.
 //
-// pendular_test::approx(b) accepts a when |a - b| < epsilon (scale + max(|a|, |b|)), with
+// doctest::Approx(b) accepts a when |a - b| < epsilon (scale + max(|a|, |b|)), with
 // scale = 1 by default: for quantities well below 1 (in SI units: forces of 1e-4 N,
 // time steps of 1e-8 s, gaps of 1e-6 m) that is an absolute tolerance of epsilon, far
 // looser than the relative one the test states, or no check at all. approx(b) is the
