@@ -7,6 +7,11 @@
 # through the include directory ${PROJECT_SOURCE_DIR}/examples.
 pendular_add_programs(PENDULAR_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB _scene_mains CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/main.cpp)
+# Under the sanitizers no test runs a scene's program (tests/scenes include the scenes'
+# headers; the demos run in the dev build), so only the minimal example is built there.
+if(PENDULAR_SANITIZE)
+  list(FILTER _scene_mains INCLUDE REGEX "/minimal/main\\.cpp$")
+endif()
 foreach(_main IN LISTS _scene_mains)
   get_filename_component(_dir ${_main} DIRECTORY)
   get_filename_component(_name ${_dir} NAME)

@@ -36,18 +36,16 @@ endforeach()
 # The installed package (installed right after configuring, nothing built) and
 # add_subdirectory both work for a consumer project that includes every layer.
 # The consumer is built without a build type (quickest to compile; it runs for a
-# moment), in the sanitize preset with ASan + UBSan.
-set(_consumer_flags "")
-if(PENDULAR_SANITIZE)
-  set(_consumer_flags "-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer")
+# moment). Not under the sanitizers: it tests packaging, and every header it
+# includes is compiled and run under them by the other tests.
+if(NOT PENDULAR_SANITIZE)
+  add_test(NAME package/consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+      -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  set_tests_properties(package/consumer PROPERTIES LABELS package TIMEOUT 1500)
 endif()
-add_test(NAME package/consumer
-  COMMAND ${CMAKE_COMMAND}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
-    -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DCONSUMER_FLAGS=${_consumer_flags}"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(package/consumer PROPERTIES LABELS package TIMEOUT 1500)
 
 # GPU codes can embed the laws: compile (not run) a __global__ kernel calling each law.
 find_program(PENDULAR_NVCC nvcc HINTS /usr/local/cuda/bin)
