@@ -15,6 +15,10 @@
 #   PENDULAR_BUILD_PYTHON      ON at top level   Python module (python/, docs/python.md); built
 #                                                when pybind11 and Python3 are found (skipped
 #                                                with a message otherwise, and under SANITIZE)
+#   PENDULAR_BUILD_LAMMPS      ON at top level   LAMMPS pair style (integrations/lammps/,
+#                                                docs/lammps.md); built when LAMMPS and its
+#                                                fetched headers are found (skipped with a
+#                                                message otherwise, and under SANITIZE)
 # None of these changes the installed headers or pendular::pendular.
 #
 # Build type: single-config generators default to Release when CMAKE_BUILD_TYPE is
@@ -46,6 +50,7 @@ option(PENDULAR_BUILD_BENCHMARKS "Build the Google Benchmark suite"        OFF)
 option(PENDULAR_SANITIZE         "Build with AddressSanitizer + UBSan"     OFF)
 option(PENDULAR_WERROR           "Treat warnings as errors"                ${_pendular_top})
 option(PENDULAR_BUILD_PYTHON     "Build the Python module if pybind11 is found" ${_pendular_top})
+option(PENDULAR_BUILD_LAMMPS     "Build the LAMMPS pair style if LAMMPS is found" ${_pendular_top})
 
 # Default build type (single-config generators, top level only; a parent project's
 # choice is left alone).
@@ -91,7 +96,8 @@ install(FILES ${PROJECT_BINARY_DIR}/pendularConfig.cmake
         DESTINATION ${PENDULAR_CMAKE_DIR} COMPONENT pendular_Development)
 
 # ---- project-internal builds -----------------------------------------------
-if(PENDULAR_BUILD_TESTS OR PENDULAR_BUILD_TOOLS OR PENDULAR_BUILD_BENCHMARKS OR PENDULAR_BUILD_PYTHON)
+if(PENDULAR_BUILD_TESTS OR PENDULAR_BUILD_TOOLS OR PENDULAR_BUILD_BENCHMARKS OR PENDULAR_BUILD_PYTHON
+   OR PENDULAR_BUILD_LAMMPS)
   include(cmake/pendular_internal.cmake)
 endif()
 if(PENDULAR_BUILD_TOOLS)
@@ -104,6 +110,9 @@ endif()
 if(PENDULAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PENDULAR_BUILD_LAMMPS)
+  add_subdirectory(integrations/lammps)
 endif()
 if(PENDULAR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
