@@ -1,1 +1,20 @@
+# Tests of the LAMMPS pair style (label `lammps`; built only with the style).
+add_executable(test_lammps_two_spheres two_spheres.cpp)
+target_link_libraries(test_lammps_two_spheres PRIVATE pendular_lammps pendular_internal)
+add_test(NAME lammps/two_spheres COMMAND test_lammps_two_spheres)
 
+find_program(PENDULAR_MPIEXEC NAMES mpirun mpiexec)
+find_program(PENDULAR_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(PENDULAR_MPIEXEC AND PENDULAR_PYTHON3)
+  add_test(NAME lammps/packing_mpi
+           COMMAND ${PENDULAR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/packing_mpi.py $<TARGET_FILE:pendular-lmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../examples/wet_packing.in ${PENDULAR_MPIEXEC}
+                   ${CMAKE_CURRENT_BINARY_DIR}/packing_mpi)
+  set_tests_properties(lammps/packing_mpi PROPERTIES TIMEOUT 600)
+else()
+  message(STATUS "pendular: LAMMPS MPI test skipped (no mpirun or /usr/bin/python3)")
+endif()
+set_property(TEST lammps/two_spheres PROPERTY LABELS lammps)
+if(TEST lammps/packing_mpi)
+  set_property(TEST lammps/packing_mpi PROPERTY LABELS lammps)
+endif()

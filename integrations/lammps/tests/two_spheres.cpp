@@ -1,0 +1,122 @@
+// Two spheres in LAMMPS with the pair style pendular: the force LAMMPS reports equals
+// pendular's laws called directly (contact law + capillary law at the same gap) to
+// 1e-12 relative, in overlap and across the gap up to rupture, and is exactly 0 past
+// the rupture distance, where the bridge's liquid is back in the films (films +
+// bridge conserved). Every closed-form capillary law, Hooke and Hertz contacts.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <pendular/force/capillary/registry.hpp>
+#include <pendular/force/contact/hertz.hpp>
+#include <pendular/force/contact/linear.hpp>
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "library.h"
+#include "pair_pendular.h"
+
+namespace {
+int fails = 0, passes = 0;
+void check(bool ok, const std::string& what) {
+  std::printf("%s %s\n", ok ? "ok  " : "FAIL", what.c_str());
+  (ok ? passes : fails) += 1;
+}
+
+constexpr double R1 = 5e-4, R2 = 7e-4, V = 1e-12, film0 = 1e-12, gamma_ = 0.072, theta = 0.2, rho = 2500;
+
+void run_case(const std::string& law_name, bool hertz) {
+  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
+  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
+  pendular_lammps_register(lmp);
+  auto cmd = [&](const std::string& c) { lmp->input->one(c); };
+  const std::string contact = hertz ? "hertz 7e7 0.25 0.5" : "hooke 1000 285.7 0.6 0.6";
+  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
+                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
+                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0", "set atom 1 diameter 1e-3",
+                        "set atom 2 diameter 1.4e-3", "set group all density 2500",
+                        "fix film all property/atom d_film", "set group all d_film 1e-12"})
+    cmd(c);
+  cmd("pair_style pendular " + contact + " friction 0.4 capillary " + law_name +
+      " gamma 0.072 theta 0.2 volume 1e-12 lubrication 1e-3 5e-7");
+  cmd("pair_coeff * *");
+  cmd("timestep 1e-7");
+  cmd("compute p all pair pendular");
+  cmd("thermo_style custom step c_p[1]");
+
+  // pendular called directly
+  const auto law = pendular::force::make_closed_form<double>(law_name, gamma_, theta);
+  const double m1 = rho * 4.0 / 3 * M_PI * R1 * R1 * R1, m2 = rho * 4.0 / 3 * M_PI * R2 * R2 * R2;
+  const double Reff = R1 * R2 / (R1 + R2), meff = m1 * m2 / (m1 + m2);
+  auto contact_force = [&](double delta) {
+    if (hertz) {
+      const pendular::force::hertz_mindlin<double> h(7e7, 0.25, 0.5);
+      return h(h.pair_unchecked(Reff, meff), delta, 0.0).elastic;
+    }
+    const pendular::force::linear_spring_dashpot<double> l(1000, 285.7, pendular::force::damping_kind::restitution,
+                                                           0.6, 0.6);
+    return l(l.pair_unchecked(Reff, meff), delta, 0.0).elastic;
+  };
+  double s_rup = 0;
+  std::visit([&](const auto& l) { s_rup = l.rupture_distance(l.pair(R1, R2, V)); }, law);
+  auto reference = [&](double s) {
+    double fc = 0;
+    std::visit([&](const auto& l) { fc = l(l.pair(R1, R2, V), s); }, law);
+    return (s < 0 ? contact_force(-s) : 0.0) + fc;
+  };
+
+  const std::string tag = law_name + (hertz ? " (hertz)" : " (hooke)");
+  const int i2 = lmp->atom->map(2), i1 = lmp->atom->map(1);
+  auto gap_of = [&] { return lmp->atom->x[i2][0] - lmp->atom->x[i1][0] - lmp->atom->radius[i1] - lmp->atom->radius[i2]; };
+  auto liquid = [&] {
+    const auto* p = static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1));
+    return p[1] + p[2];
+  };
+  auto bridges = [&] { return static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1))[0]; };
+  // contact (overlap 1e-4 m): the bridge forms
+  std::vector<double> fractions = {-1, 0.0, 0.1, 0.3, 0.6, 0.9, 0.999};
+  double worst = 0;
+  for (double q : fractions) {
+    const double x2 = q < 0 ? 0.0011 : R1 + R2 + q * s_rup;
+    char c[96];
+    std::snprintf(c, sizeof c, "set atom 2 x %.17g", x2);
+    cmd(c);
+    cmd("run 1");
+    const double s = gap_of(), f = lmp->atom->f[i2][0], ref = reference(s);
+    const double rel = std::abs(f - ref) / std::abs(ref);
+    worst = std::max(worst, rel);
+    char w[200];
+    std::snprintf(w, sizeof w, "%s: gap %.6g m: LAMMPS %.17g N, pendular %.17g N, relative %.2g", tag.c_str(), s, f,
+                  ref, rel);
+    check(rel <= 1e-12 && std::abs(lmp->atom->f[i1][0] + f) <= 1e-12 * std::abs(ref), w);
+    check(bridges() == 1, tag + ": one bridge");
+  }
+  // past rupture: nothing, and the liquid back in the films
+  char c[96];
+  std::snprintf(c, sizeof c, "set atom 2 x %.17g", R1 + R2 + 1.001 * s_rup);
+  cmd(c);
+  cmd("run 1");
+  check(lmp->atom->f[i2][0] == 0.0 && lmp->atom->f[i1][0] == 0.0, tag + ": force exactly 0 past rupture");
+  check(bridges() == 0, tag + ": no bridge past rupture");
+  const double* film = lmp->atom->dvector[0];
+  const double total = film[i1] + film[i2];
+  check(std::abs(total - 2 * film0) <= 1e-12 * 2 * film0 && std::abs(liquid() - 2 * film0) <= 1e-12 * 2 * film0,
+        tag + ": films hold all the liquid again");
+  std::printf("     %s: worst relative force difference %.3g\n", tag.c_str(), worst);
+  delete lmp;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  for (auto name : pendular::force::closed_form_names) run_case(std::string(name), false);
+  run_case("willett", true);
+  run_case("rabinovich", true);
+  std::printf("%d passed, %d failed\n", passes, fails);
+  MPI_Finalize();
+  return fails == 0 ? 0 : 1;
+}
