@@ -18,3 +18,17 @@ set_property(TEST lammps/two_spheres PROPERTY LABELS lammps)
 if(TEST lammps/packing_mpi)
   set_property(TEST lammps/packing_mpi PROPERTY LABELS lammps)
 endif()
+
+# The Python route (python3-lammps, registration through ctypes): a smoke test that
+# the example runs and forms bridges.
+if(PENDULAR_PYTHON3)
+  execute_process(COMMAND ${PENDULAR_PYTHON3} -c "import lammps" RESULT_VARIABLE _no_lammps_py
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_no_lammps_py EQUAL 0)
+    add_test(NAME lammps/python_example
+             COMMAND ${PENDULAR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/../examples/wet_packing.py
+                     $<TARGET_FILE:pendular_lammps> 1000)
+    set_tests_properties(lammps/python_example PROPERTIES LABELS lammps
+                         PASS_REGULAR_EXPRESSION "spheres 2352, bridges [1-9][0-9]*, ")
+  endif()
+endif()
