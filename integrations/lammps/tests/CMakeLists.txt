@@ -2,6 +2,12 @@
 add_executable(test_lammps_two_spheres two_spheres.cpp)
 target_link_libraries(test_lammps_two_spheres PRIVATE pendular_lammps pendular_internal)
 add_test(NAME lammps/two_spheres COMMAND test_lammps_two_spheres)
+add_executable(test_lammps_restart restart.cpp)
+target_link_libraries(test_lammps_restart PRIVATE pendular_lammps pendular_internal)
+add_test(NAME lammps/restart_write COMMAND test_lammps_restart write ${CMAKE_CURRENT_BINARY_DIR}/restart.bin)
+add_test(NAME lammps/restart_read COMMAND test_lammps_restart read ${CMAKE_CURRENT_BINARY_DIR}/restart.bin)
+set_tests_properties(lammps/restart_write PROPERTIES LABELS lammps FIXTURES_SETUP lammps_restart)
+set_tests_properties(lammps/restart_read PROPERTIES LABELS lammps FIXTURES_REQUIRED lammps_restart)
 
 find_program(PENDULAR_MPIEXEC NAMES mpirun mpiexec)
 find_program(PENDULAR_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
