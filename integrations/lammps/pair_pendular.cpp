@@ -33,6 +33,7 @@
 #include <variant>
 
 #include <pendular/core/error.hpp>
+#include <pendular/force/capillary/gorge.hpp>
 #include <pendular/force/capillary/registry.hpp>
 #include <pendular/force/capillary/tabulated.hpp>
 #include <pendular/force/contact/hertz.hpp>
@@ -71,6 +72,8 @@ struct spec {
   wet::friction_limit limit = wet::friction_limit::contact_capillary_viscous;
   std::string law;
   double gamma = -1, theta = -1, volume = -1, min_fraction = 0.01;
+  double suction = -1;  // law gorge: constant suction (Pa)
+  force::meniscus_model meniscus = force::meniscus_model::toroidal;
   std::optional<bridge::rupture_rule> rupture;
   std::string table;
   wet::reformation reform = wet::reformation::reversible;
@@ -87,6 +90,7 @@ class engine {
   // outside the law's domain.
   virtual double rupture_gap(double a, double b) const = 0;
   virtual bool irreversible() const = 0;
+  virtual bool suction() const = 0;
   virtual void compute(PairPendular& p) = 0;
 };
 
@@ -99,6 +103,7 @@ class engine_t final : public engine {
   int state_doubles() const override { return doubles; }
   double rupture_gap(double a, double b) const override { return m_.capillary.rupture_gap(a, b); }
   bool irreversible() const override { return m_.capillary.reform == wet::reformation::irreversible; }
+  bool suction() const override { return M::capillary_type::suction_controlled; }
   void compute(PairPendular& p) override;
 
  private:
@@ -135,7 +140,7 @@ void engine_t<M>::compute(PairPendular& p) {
   double** firstvalue = p.fix_history->firstvalue;
 
   double n_bridges = 0, n_contacts = 0, formed = 0, ruptured = 0;
-  long double v_bridges = 0;  // extended sums: the liquid totals are checked to round-off
+  long double v_bridges = 0, drawn_sum = 0;  // extended sums: the liquid totals are checked to round-off
   int changed = 0;
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -192,6 +197,7 @@ void engine_t<M>::compute(PairPendular& p) {
         changed = 1;
       }
       if (commit) {
+        if (counts) drawn_sum += drawn;
         std::memcpy(&values[doubles * jj], static_cast<const void*>(&st), sizeof st);
         touch[jj] = (st.bond.alive || out.contact || (keep_broken && st.bond.broken)) ? 1 : 0;
         if (counts) {
@@ -230,6 +236,7 @@ void engine_t<M>::compute(PairPendular& p) {
   if (commit) {
     for (int i = 0; i < nlocal; ++i) film[i] += dfilm[i];
     p.n_formed += formed;
+    p.drawn += drawn_sum;
     p.n_ruptured += ruptured;
     int any = 0;
     MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, p.world);
@@ -241,6 +248,7 @@ void engine_t<M>::compute(PairPendular& p) {
   p.pvector[3] = n_contacts;
   p.pvector[4] = p.n_formed;
   p.pvector[5] = p.n_ruptured;
+  p.pvector[6] = static_cast<double>(p.drawn);
 }
 
 // ---- building the engine from the spec ----------------------------------------------
@@ -249,16 +257,24 @@ namespace {
 using friction_t = wet::friction<double>;
 using lub_t = wet::viscous<force::lubrication<double>>;
 
-template <class C, class L>
-std::unique_ptr<engine> make_engine(const spec& s, const C& c, const L& law) {
+template <class C, class Cap>
+std::unique_ptr<engine> make_engine(const spec& s, const C& c, const Cap& cap) {
   const friction_t fr(s.mu, s.limit);
-  const wet::capillary<L> cap(law, s.volume, wet::bond_creation::at_contact, s.reform, s.min_fraction);
   if (s.lubrication) {
-    using M = wet::model<C, friction_t, wet::capillary<L>, lub_t>;
+    using M = wet::model<C, friction_t, Cap, lub_t>;
     return std::make_unique<engine_t<M>>(M(c, fr, cap, lub_t(force::lubrication<double>(s.eta, s.s0))));
   }
-  using M = wet::model<C, friction_t, wet::capillary<L>>;
+  using M = wet::model<C, friction_t, Cap>;
   return std::make_unique<engine_t<M>>(M(c, fr, cap));
+}
+
+template <class C, class L>
+std::unique_ptr<engine> constant_volume(const spec& s, const C& c, const L& law) {
+  if (s.volume < 0) throw invalid_parameter("volume", std::string("(none)"), "`volume V` (bridge volume, m^3)");
+  if (s.suction >= 0)
+    throw invalid_parameter("suction", s.suction, "only with law gorge (constant suction); law " + s.law +
+                                                      " holds the bridge volume constant");
+  return make_engine(s, c, wet::capillary<L>(law, s.volume, wet::bond_creation::at_contact, s.reform, s.min_fraction));
 }
 
 template <class C>
@@ -269,10 +285,21 @@ std::unique_ptr<engine> with_law(const spec& s, const C& c) {
     if (s.rupture && *s.rupture != bridge::rupture_rule::lian)
       throw invalid_parameter("rupture", std::string("willett"), "lian for law tabulated (the exact meniscus)");
     auto t = std::make_shared<const force::capillary_table>(force::capillary_table::load(s.table));
-    return make_engine(s, c, force::tabulated<double>(s.gamma, s.theta, t));
+    return constant_volume(s, c, force::tabulated<double>(s.gamma, s.theta, t));
+  }
+  if (s.law == "gorge") {
+    if (s.suction < 0) throw invalid_parameter("suction", std::string("(none)"), "`suction S` (Pa > 0) for law gorge");
+    if (s.volume >= 0)
+      throw invalid_parameter("volume", s.volume, "none for law gorge (the suction sets the bridge volume)");
+    if (s.rupture)
+      throw invalid_parameter("rupture", std::string("given"), "none for law gorge (a bridge exists up to the "
+                                                              "largest gap of a meniscus at the suction)");
+    return make_engine(s, c, wet::capillary_suction<force::gorge<double>>(
+                                 force::gorge<double>(s.gamma, s.theta, s.suction, s.meniscus),
+                                 wet::bond_creation::at_contact, s.reform));
   }
   const auto law = force::make_closed_form<double>(s.law, s.gamma, s.theta, s.rupture);
-  return std::visit([&](const auto& l) { return make_engine(s, c, l); }, law);
+  return std::visit([&](const auto& l) { return constant_volume(s, c, l); }, law);
 }
 
 std::unique_ptr<engine> build(const spec& s) {
@@ -327,7 +354,7 @@ const char* const usage =
     "pair_style pendular hooke KN KT GN GT [damping restitution|mass_weighted|absolute] | hertz E NU E_REST, "
     "then keywords: friction MU [limit contact|contact_capillary|contact_capillary_viscous], "
     "capillary LAW gamma G theta RAD|theta_deg DEG volume V [rupture lian|willett] [table FILE] "
-    "[min_fraction F], bonds reversible|irreversible, lubrication ETA S0|off, film NAME, cutoff D "
+    "[min_fraction F] (or capillary gorge gamma G theta RAD suction S [meniscus toroidal|exact]), bonds reversible|irreversible, lubrication ETA S0|off, film NAME, cutoff D "
     "(docs/lammps.md)";
 }
 
@@ -409,6 +436,17 @@ void PairPendular::settings(int narg, char** arg) {
         } else if (q == "volume") {
           need(2, "volume");
           s.volume = num(k + 1);
+        } else if (q == "suction") {
+          need(2, "suction");
+          s.suction = num(k + 1);
+        } else if (q == "meniscus") {
+          need(2, "meniscus");
+          if (a[k + 1] == "toroidal")
+            s.meniscus = force::meniscus_model::toroidal;
+          else if (a[k + 1] == "exact")
+            s.meniscus = force::meniscus_model::exact;
+          else
+            error->all(FLERR, "pair_style pendular: meniscus = {}: allowed toroidal or exact", a[k + 1]);
         } else if (q == "min_fraction") {
           need(2, "min_fraction");
           s.min_fraction = num(k + 1);
@@ -431,7 +469,6 @@ void PairPendular::settings(int narg, char** arg) {
       if (s.gamma < 0) error->all(FLERR, "pair_style pendular: capillary needs `gamma G` (surface tension, N/m)");
       if (s.theta < 0)
         error->all(FLERR, "pair_style pendular: capillary needs `theta RAD` or `theta_deg DEG` (contact angle)");
-      if (s.volume < 0) error->all(FLERR, "pair_style pendular: capillary needs `volume V` (bridge volume, m^3)");
     } else if (w == "bonds") {
       need(2, "bonds");
       if (a[k + 1] == "reversible")
@@ -468,7 +505,7 @@ void PairPendular::settings(int narg, char** arg) {
   if (!have_friction) error->all(FLERR, "pair_style pendular: `friction MU` is required (MU = 0 for none)");
   if (!have_capillary)
     error->all(FLERR, "pair_style pendular: `capillary LAW ...` is required; laws: richefeu, soulie, willett, "
-               "willett-simple, lambert, rabinovich, mikami, weigert, tabulated");
+               "willett-simple, lambert, rabinovich, mikami, weigert, tabulated, gorge (constant suction)");
   // pendular validates every parameter and throws invalid_parameter naming it;
   // LAMMPS is built without exceptions, so they stop here as LAMMPS errors.
   try {
@@ -502,6 +539,8 @@ void PairPendular::coeff(int narg, char** arg) {
 void PairPendular::film_vector() {
   int flag = 0, cols = 0;
   film_index = atom->find_custom(film_name.c_str(), flag, cols);
+  // constant suction draws from the reservoir, not the films: they may be absent
+  if (film_index < 0 && eng->suction()) return;
   if (film_index < 0 || flag != 1 || cols != 0)
     error->all(FLERR, "pair pendular: needs the per-atom film volume d_{} (m^3): add `fix ID all property/atom "
                "d_{}` and set it (`set group all d_{} V`)", film_name, film_name, film_name);
@@ -574,7 +613,12 @@ double PairPendular::init_one(int /*i*/, int /*j*/) {
 void PairPendular::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
   if (atom->nmax > static_cast<int>(dfilm.size())) dfilm.resize(static_cast<std::size_t>(atom->nmax));
-  film = atom->dvector[film_index];  // the vector may move when atoms are added
+  if (film_index >= 0) {
+    film = atom->dvector[film_index];  // the vector may move when atoms are added
+  } else {  // constant suction without films: zero films, never changed
+    if (atom->nmax > static_cast<int>(no_film.size())) no_film.assign(static_cast<std::size_t>(atom->nmax), 0.0);
+    film = no_film.data();
+  }
   // ghosts are rebuilt at a neighbour-list build: give them their films
   if (neighbor->ago == 0) comm->forward_comm_pair(this);
   try {

@@ -2,7 +2,9 @@
 // pendular's laws called directly (contact law + capillary law at the same gap) to
 // 1e-12 relative, in overlap and across the gap up to rupture, and is exactly 0 past
 // the rupture distance, where the bridge's liquid is back in the films (films +
-// bridge conserved). Every closed-form capillary law, Hooke and Hertz contacts.
+// bridge conserved). Every closed-form capillary law, Hooke and Hertz contacts; and
+// constant suction (law gorge): force and bridge volume of force::gorge called
+// directly, the volume drawn from the reservoir equal to the bridge's.
 #include <mpi.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <pendular/force/capillary/gorge.hpp>
 #include <pendular/force/capillary/registry.hpp>
 #include <pendular/force/contact/hertz.hpp>
 #include <pendular/force/contact/linear.hpp>
@@ -71,7 +74,10 @@ void run_case(const std::string& law_name, bool hertz) {
 
   const std::string tag = law_name + (hertz ? " (hertz)" : " (hooke)");
   const int i2 = lmp->atom->map(2), i1 = lmp->atom->map(1);
-  auto gap_of = [&] { return lmp->atom->x[i2][0] - lmp->atom->x[i1][0] - lmp->atom->radius[i1] - lmp->atom->radius[i2]; };
+  // the gap as any pair code forms it: |x_j - x_i| - (R_i + R_j)
+  auto gap_of = [&] {
+    return (lmp->atom->x[i2][0] - lmp->atom->x[i1][0]) - (lmp->atom->radius[i1] + lmp->atom->radius[i2]);
+  };
   auto liquid = [&] {
     const auto* p = static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1));
     return p[1] + p[2];
@@ -109,6 +115,59 @@ void run_case(const std::string& law_name, bool hertz) {
   std::printf("     %s: worst relative force difference %.3g\n", tag.c_str(), worst);
   delete lmp;
 }
+void run_suction(double suction) {
+  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
+  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
+  pendular_lammps_register(lmp);
+  auto cmd = [&](const std::string& c) { lmp->input->one(c); };
+  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
+                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
+                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0", "set atom 1 diameter 1e-3",
+                        "set atom 2 diameter 1.4e-3", "set group all density 2500"})
+    cmd(c);
+  // no films: constant suction draws from the reservoir
+  cmd("pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary gorge gamma 0.072 theta 0.2 suction " +
+      std::to_string(suction));
+  cmd("pair_coeff * *");
+  cmd("timestep 1e-7");
+  cmd("compute p all pair pendular");
+  cmd("thermo_style custom step c_p[1]");
+  const pendular::force::gorge<double> law(gamma_, theta, suction);
+  const auto p = law.pair(R1, R2);
+  const double s_max = law.rupture_distance(p);
+  const pendular::force::linear_spring_dashpot<double> l(1000, 285.7, pendular::force::damping_kind::restitution,
+                                                         0.6, 0.6);
+  const double m1 = rho * 4.0 / 3 * M_PI * R1 * R1 * R1, m2 = rho * 4.0 / 3 * M_PI * R2 * R2 * R2;
+  const auto pc = l.pair_unchecked(R1 * R2 / (R1 + R2), m1 * m2 / (m1 + m2));
+  const int i2 = lmp->atom->map(2), i1 = lmp->atom->map(1);
+  const std::string tag = "gorge, suction " + std::to_string(suction) + " Pa";
+  auto wet = [&] { return static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1)); };
+  for (double q : {-1.0, 0.0, 0.2, 0.5, 0.9, 0.999}) {
+    const double x2 = q < 0 ? 0.0011 : R1 + R2 + q * s_max;
+    char c[96];
+    std::snprintf(c, sizeof c, "set atom 2 x %.17g", x2);
+    cmd(c);
+    cmd("run 1");
+    const double s = (lmp->atom->x[i2][0] - lmp->atom->x[i1][0]) - (lmp->atom->radius[i1] + lmp->atom->radius[i2]);
+    const auto ev = law.evaluate(p, s);
+    const double ref = ev.f + (s < 0 ? l(pc, -s, 0.0).elastic : 0.0), f = lmp->atom->f[i2][0];
+    const double rel = std::abs(f - ref) / std::abs(ref);
+    char w[220];
+    std::snprintf(w, sizeof w, "%s: gap %.6g m: LAMMPS %.17g N, pendular %.17g N, relative %.2g; volume %.6g m^3",
+                  tag.c_str(), s, f, ref, rel, ev.volume);
+    check(rel <= 1e-12, w);
+    check(wet()[0] == 1 && std::abs(wet()[1] - ev.volume) <= 1e-12 * ev.volume &&
+              std::abs(wet()[6] - ev.volume) <= 1e-12 * ev.volume,
+          tag + ": one bridge, its volume = gorge's, drawn from the reservoir");
+  }
+  char c[96];
+  std::snprintf(c, sizeof c, "set atom 2 x %.17g", R1 + R2 + 1.001 * s_max);
+  cmd(c);
+  cmd("run 1");
+  check(lmp->atom->f[i2][0] == 0.0 && wet()[0] == 0 && std::abs(wet()[6]) <= 1e-27,
+        tag + ": past the largest gap: force 0, no bridge, the volume back in the reservoir");
+  delete lmp;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,6 +175,8 @@ int main(int argc, char** argv) {
   for (auto name : pendular::force::closed_form_names) run_case(std::string(name), false);
   run_case("willett", true);
   run_case("rabinovich", true);
+  run_suction(1000);
+  run_suction(10000);
   std::printf("%d passed, %d failed\n", passes, fails);
   MPI_Finalize();
   return fails == 0 ? 0 : 1;
