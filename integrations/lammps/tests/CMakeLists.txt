@@ -1,7 +1,7 @@
 # Tests of the LAMMPS pair style (label `lammps`; built only with the style).
 add_executable(test_lammps_two_spheres two_spheres.cpp)
 target_link_libraries(test_lammps_two_spheres PRIVATE pendular_lammps pendular_internal)
-add_test(NAME lammps/two_spheres COMMAND test_lammps_two_spheres)
+add_test(NAME lammps/two_spheres COMMAND test_lammps_two_spheres ${CMAKE_CURRENT_BINARY_DIR}/two_spheres.pendtab)
 add_executable(test_lammps_restart restart.cpp)
 target_link_libraries(test_lammps_restart PRIVATE pendular_lammps pendular_internal)
 add_test(NAME lammps/restart_write COMMAND test_lammps_restart write ${CMAKE_CURRENT_BINARY_DIR}/restart.bin)

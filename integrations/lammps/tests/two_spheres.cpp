@@ -14,6 +14,7 @@
 
 #include <pendular/force/capillary/gorge.hpp>
 #include <pendular/force/capillary/registry.hpp>
+#include <pendular/force/capillary/tabulated.hpp>
 #include <pendular/force/contact/hertz.hpp>
 #include <pendular/force/contact/linear.hpp>
 
@@ -32,7 +33,10 @@ void check(bool ok, const std::string& what) {
 
 constexpr double R1 = 5e-4, R2 = 7e-4, V = 1e-12, film0 = 1e-12, gamma_ = 0.072, theta = 0.2, rho = 2500;
 
-void run_case(const std::string& law_name, bool hertz) {
+// law: pendular's law object, called directly for the reference; extra: words after
+// the law's name in the pair_style command besides gamma, theta and volume.
+template <class Law>
+void run_case(const std::string& law_name, const Law& law, bool hertz, const std::string& extra = "") {
   const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
   auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
   pendular_lammps_register(lmp);
@@ -45,14 +49,13 @@ void run_case(const std::string& law_name, bool hertz) {
                         "fix film all property/atom d_film", "set group all d_film 1e-12"})
     cmd(c);
   cmd("pair_style pendular " + contact + " friction 0.4 capillary " + law_name +
-      " gamma 0.072 theta 0.2 volume 1e-12 lubrication 1e-3 5e-7");
+      " gamma 0.072 theta 0.2 volume 1e-12 " + extra + " lubrication 1e-3 5e-7");
   cmd("pair_coeff * *");
   cmd("timestep 1e-7");
   cmd("compute p all pair pendular");
   cmd("thermo_style custom step c_p[1]");
 
   // pendular called directly
-  const auto law = pendular::force::make_closed_form<double>(law_name, gamma_, theta);
   const double m1 = rho * 4.0 / 3 * M_PI * R1 * R1 * R1, m2 = rho * 4.0 / 3 * M_PI * R2 * R2 * R2;
   const double Reff = R1 * R2 / (R1 + R2), meff = m1 * m2 / (m1 + m2);
   auto contact_force = [&](double delta) {
@@ -65,12 +68,8 @@ void run_case(const std::string& law_name, bool hertz) {
     return l(l.pair_unchecked(Reff, meff), delta, 0.0).elastic;
   };
   double s_rup = 0;
-  std::visit([&](const auto& l) { s_rup = l.rupture_distance(l.pair(R1, R2, V)); }, law);
-  auto reference = [&](double s) {
-    double fc = 0;
-    std::visit([&](const auto& l) { fc = l(l.pair(R1, R2, V), s); }, law);
-    return (s < 0 ? contact_force(-s) : 0.0) + fc;
-  };
+  s_rup = law.rupture_distance(law.pair(R1, R2, V));
+  auto reference = [&](double s) { return (s < 0 ? contact_force(-s) : 0.0) + law(law.pair(R1, R2, V), s); };
 
   const std::string tag = law_name + (hertz ? " (hertz)" : " (hooke)");
   const int i2 = lmp->atom->map(2), i1 = lmp->atom->map(1);
@@ -172,9 +171,23 @@ void run_suction(double suction) {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
-  for (auto name : pendular::force::closed_form_names) run_case(std::string(name), false);
-  run_case("willett", true);
-  run_case("rabinovich", true);
+  using pendular::force::make_closed_form;
+  for (auto name : pendular::force::closed_form_names)
+    std::visit([&](const auto& l) { run_case(std::string(name), l, false); },
+               make_closed_form<double>(name, gamma_, theta));
+  std::visit([&](const auto& l) { run_case("willett", l, true); }, make_closed_form<double>("willett", gamma_, theta));
+  std::visit([&](const auto& l) { run_case("rabinovich", l, true); },
+             make_closed_form<double>("rabinovich", gamma_, theta));
+  // the tabulated law: a small table (3 x 2 x 2 nodes, the style's 24 gap intervals)
+  // built here and written to a file the style reads; the reference is the same
+  // file loaded here
+  if (argc > 1) {
+    const std::string path = argv[1];
+    const pendular::force::table_domain d{1e-4, 1e-2, 2.0, 0.0, 0.3};
+    pendular::force::capillary_table::build(d, {3, 2, 2, 24}, 1e-9).save(path);
+    auto t = std::make_shared<const pendular::force::capillary_table>(pendular::force::capillary_table::load(path));
+    run_case("tabulated", pendular::force::tabulated<double>(gamma_, theta, t), false, "table " + path);
+  }
   run_suction(1000);
   run_suction(10000);
   std::printf("%d passed, %d failed\n", passes, fails);
