@@ -16,8 +16,9 @@
 // * newton off for pairs: a pair across a processor boundary is evaluated on both
 //   ranks and each rank updates only its own atom's force, torque and film. Film
 //   changes are deferred to the end of compute() (every pair sees the films of the
-//   start of the step), so both ranks move the same liquid; then the films are
-//   forwarded to the ghosts. No reverse communication is needed.
+//   start of the step, shared among the bridges forming on an atom in that step), so
+//   both ranks move the same liquid. One forward communication per step gives the
+//   ghosts their films and formation counts; no reverse communication is needed.
 #include "pair_pendular.h"
 
 #include <algorithm>
@@ -139,9 +140,39 @@ void engine_t<M>::compute(PairPendular& p) {
   int** firsttouch = p.fix_history->firstflag;
   double** firstvalue = p.fix_history->firstvalue;
 
+  // Pass 1: the bridges each owned atom may form this step (pairs in contact without a
+  // bridge, allowed to form). A forming bridge draws on the share film / count of each
+  // film, so that several bridges forming at once on one atom never take more than
+  // its film, whatever the order of the pairs. Each owned atom's pairs are all in this
+  // rank's list (newton off), so its count is complete; ghosts get theirs, with their
+  // films, by one forward communication.
+  double* cand = p.cand.data();
+  std::fill(cand, cand + nlocal, 0.0);
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int* jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const int* touch = firsttouch[i];
+    const double* values = firstvalue[i];
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double rsum = radius[i] + radius[j];
+      if (rsq >= rsum * rsum || !(rsum - std::sqrt(rsq) > 0)) continue;  // interact()'s contact test
+      if (touch[jj]) {
+        state st;
+        std::memcpy(static_cast<void*>(&st), &values[doubles * jj], sizeof st);
+        if (!m_.capillary.may_form(st.bond, false)) continue;
+      }
+      cand[i] += 1;
+      if (j < nlocal) cand[j] += 1;
+    }
+  }
+  p.comm->forward_comm_pair(&p);
+
   double n_bridges = 0, n_contacts = 0, formed = 0, ruptured = 0;
   long double v_bridges = 0, drawn_sum = 0;  // extended sums: the liquid totals are checked to round-off
-  int changed = 0;
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
@@ -182,7 +213,10 @@ void engine_t<M>::compute(PairPendular& p) {
         std::memcpy(static_cast<void*>(&st), &values[doubles * jj], sizeof st);
       else
         wet::init_pair(m_, st, in.Ri, in.Rj);
-      double film_lo = film[lo], film_hi = film[hi], drawn = 0;
+      // the shares of the films this pair may draw on (all of it for a single formation)
+      const double share_lo = cand[lo] > 1 ? film[lo] / cand[lo] : film[lo];
+      const double share_hi = cand[hi] > 1 ? film[hi] / cand[hi] : film[hi];
+      double film_lo = share_lo, film_hi = share_hi, drawn = 0;
       const auto out = wet::interact(m_, st, in, {film_lo, film_hi, drawn});
       if (out.formed && st.bond.s_rup > cut - rsum)
         p.error->one(FLERR,
@@ -190,11 +224,10 @@ void engine_t<M>::compute(PairPendular& p) {
                      "{} m, beyond the neighbour cut-off {} m; set a larger `cutoff`",
                      tag[lo], tag[hi], in.Ri, in.Rj, st.bond.s_rup, cut);
       const bool counts = j < nlocal || i_lo;  // one rank, one listing per pair
-      if (film_lo != film[lo] || film_hi != film[hi]) {
-        const double d_lo = film_lo - film[lo], d_hi = film_hi - film[hi];
+      if (film_lo != share_lo || film_hi != share_hi) {
+        const double d_lo = film_lo - share_lo, d_hi = film_hi - share_hi;
         dfilm[i] += i_lo ? d_lo : d_hi;
         if (j < nlocal) dfilm[j] += i_lo ? d_hi : d_lo;
-        changed = 1;
       }
       if (commit) {
         if (counts) drawn_sum += drawn;
@@ -232,15 +265,16 @@ void engine_t<M>::compute(PairPendular& p) {
   // the films (and in setup the films as they would be, so that films + bridges
   // of the reported values hold the liquid)
   long double film_sum = 0;
-  for (int i = 0; i < nlocal; ++i) film_sum += static_cast<long double>(film[i]) + dfilm[i];
+  double negative = 0;  // films overdrawn by several formations in one step (docs/lammps.md)
+  for (int i = 0; i < nlocal; ++i) {
+    film_sum += static_cast<long double>(film[i]) + dfilm[i];
+    negative += film[i] + dfilm[i] < 0;
+  }
   if (commit) {
     for (int i = 0; i < nlocal; ++i) film[i] += dfilm[i];
     p.n_formed += formed;
     p.drawn += drawn_sum;
     p.n_ruptured += ruptured;
-    int any = 0;
-    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, p.world);
-    if (any) p.comm->forward_comm_pair(&p);
   }
   p.pvector[0] = n_bridges;
   p.pvector[1] = static_cast<double>(v_bridges);
@@ -249,6 +283,7 @@ void engine_t<M>::compute(PairPendular& p) {
   p.pvector[4] = p.n_formed;
   p.pvector[5] = p.n_ruptured;
   p.pvector[6] = static_cast<double>(p.drawn);
+  p.pvector[7] = negative;
 }
 
 // ---- building the engine from the spec ----------------------------------------------
@@ -319,7 +354,7 @@ PairPendular::PairPendular(LAMMPS* lmp) : Pair(lmp) {
   restartinfo = 1;
   beyond_contact = 1;               // keep the history of pairs beyond contact (bridges)
   nondefault_history_transfer = 1;  // states are stored in canonical orientation
-  comm_forward = 1;                 // the film
+  comm_forward = 2;                 // the film and the count of bridges forming
   nextra = n_extra;
   pvector = new double[n_extra]();
   // Placeholder holding the history fix's place among the fixes (as LAMMPS's
@@ -508,15 +543,16 @@ void PairPendular::settings(int narg, char** arg) {
                "willett-simple, lambert, rabinovich, mikami, weigert, tabulated, gorge (constant suction)");
   // pendular validates every parameter and throws invalid_parameter naming it;
   // LAMMPS is built without exceptions, so they stop here as LAMMPS errors.
+  if (fix_history) {
+    // a second pair_style pendular after a run: the stored states belong to the
+    // model they were written by; refuse rather than misread them
+    error->all(FLERR, "pair_style pendular: cannot be redefined after a run (the stored bonds belong to the "
+               "first model); use `pair_style none` first (bonds are then lost) or a new input");
+  }
   try {
     eng = build(s);
   } catch (const std::exception& ex) {
     error->all(FLERR, "pair_style pendular: {}", ex.what());
-  }
-  if (fix_history && fix_history->pair == this) {
-    // a second pair_style command: the state size must not change under the fix
-    // (LAMMPS keeps the fix); refuse rather than misread the stored states.
-    error->all(FLERR, "pair_style pendular: cannot be redefined after a run; clear or start a new input");
   }
   args_ = std::move(a);
 }
@@ -612,15 +648,16 @@ double PairPendular::init_one(int /*i*/, int /*j*/) {
 
 void PairPendular::compute(int eflag, int vflag) {
   ev_init(eflag, vflag);
-  if (atom->nmax > static_cast<int>(dfilm.size())) dfilm.resize(static_cast<std::size_t>(atom->nmax));
+  if (atom->nmax > static_cast<int>(dfilm.size())) {
+    dfilm.resize(static_cast<std::size_t>(atom->nmax));
+    cand.resize(static_cast<std::size_t>(atom->nmax));
+  }
   if (film_index >= 0) {
     film = atom->dvector[film_index];  // the vector may move when atoms are added
   } else {  // constant suction without films: zero films, never changed
     if (atom->nmax > static_cast<int>(no_film.size())) no_film.assign(static_cast<std::size_t>(atom->nmax), 0.0);
     film = no_film.data();
   }
-  // ghosts are rebuilt at a neighbour-list build: give them their films
-  if (neighbor->ago == 0) comm->forward_comm_pair(this);
   try {
     eng->compute(*this);
   } catch (const std::exception& ex) {
@@ -629,12 +666,18 @@ void PairPendular::compute(int eflag, int vflag) {
 }
 
 int PairPendular::pack_forward_comm(int n, int* list_, double* buf, int /*pbc_flag*/, int* /*pbc*/) {
-  for (int i = 0; i < n; ++i) buf[i] = film[list_[i]];
-  return n;
+  for (int i = 0; i < n; ++i) {
+    buf[2 * i] = film[list_[i]];
+    buf[2 * i + 1] = cand[static_cast<std::size_t>(list_[i])];
+  }
+  return 2 * n;
 }
 
 void PairPendular::unpack_forward_comm(int n, int first, double* buf) {
-  for (int i = 0; i < n; ++i) film[first + i] = buf[i];
+  for (int i = 0; i < n; ++i) {
+    film[first + i] = buf[2 * i];
+    cand[static_cast<std::size_t>(first + i)] = buf[2 * i + 1];
+  }
 }
 
 void PairPendular::transfer_history(double* source, double* target) {

@@ -53,6 +53,7 @@ class PairPendular : public LAMMPS_NS::Pair {
   double* film = nullptr;
   std::vector<double> dfilm;        // film changes of owned atoms during one compute
   std::vector<double> no_film;      // zero films (constant suction without d_film)
+  std::vector<double> cand;         // bridges that may form on each atom this step
   double dt = 0;
   double rupture_max = 0;           // largest rupture gap over the radii present
   double rad_min = 0, rad_max = 0;  // radii present at init_style
@@ -60,7 +61,7 @@ class PairPendular : public LAMMPS_NS::Pair {
   // cumulative counts of this rank (each pair counted on one rank only)
   double n_formed = 0, n_ruptured = 0;
   long double drawn = 0;  // net liquid drawn from the reservoir (constant suction)
-  static constexpr int n_extra = 7;  // pvector: see docs/lammps.md
+  static constexpr int n_extra = 8;  // pvector: see docs/lammps.md
   template <class Model>
   friend class engine_t;  // reads the atoms, the list and the tallies of this style
 

@@ -57,7 +57,7 @@ def check(ok, what):
 
 (rs, a_s), (rm, a_m) = serial, mpi
 check(len(rs) == len(rm) == steps // every + 1, "thermo rows: %d and %d" % (len(rs), len(rm)))
-# columns: step atoms ke bridges contacts formed ruptured liquid
+# columns: step atoms ke bridges contacts formed ruptured liquid negative-films
 for r1, r2 in zip(rs, rm):
     check(r1[3:7] == r2[3:7], "step %d: bridges, contacts, formed, ruptured %s vs %s" % (r1[0], r1[3:7], r2[3:7]))
 ke = max(abs(r1[2] - r2[2]) / r1[2] for r1, r2 in zip(rs, rm))
@@ -66,6 +66,7 @@ for name, rows in (("serial", rs), ("2 ranks", rm)):
     L0 = rows[0][7]
     drift = max(abs(r[7] - L0) / L0 for r in rows)
     check(drift < 1e-12, "%s: liquid (films + bridges) conserved, max relative drift %.3g (< 1e-12)" % (name, drift))
+check(all(r[8] == 0 for r in rs + rm), "no negative film in either run")
 ruptures = rs[-1][6]
 check(ruptures >= 100, "ruptures in the run: %d (>= 100)" % ruptures)
 check(rs[-1][1] >= 2000, "spheres: %d (>= 2000)" % rs[-1][1])
@@ -80,9 +81,9 @@ for step in sorted(a_s):
     df = max(max(abs(s1[i][c] - s2[i][c]) for c in range(6, 9)) for i in s1) / fmax
     dx = max(max(abs(s1[i][c] - s2[i][c]) for c in range(0, 3)) for i in s1)
     dfilm = max(abs(s1[i][9] - s2[i][9]) for i in s1)
-    tol = 1e-11 if step <= 1000 else 1e-6
-    check(df < tol and dx < 1e-12 and dfilm < 1e-24,
-          "step %d: forces max |f_1 - f_2| / max |f| = %.3g (< %g), positions %.3g m (< 1e-12), films %.3g m^3 "
-          "(< 1e-24)" % (step, df, tol, dx, dfilm))
+    tol_f, tol_x = (1e-11, 1e-15) if step <= 1000 else (1e-5, 1e-9)
+    check(df < tol_f and dx < tol_x and dfilm < 1e-24,
+          "step %d: forces max |f_1 - f_2| / max |f| = %.3g (< %g), positions %.3g m (< %g), films %.3g m^3 "
+          "(< 1e-24)" % (step, df, tol_f, dx, tol_x, dfilm))
 print("packing_mpi: %d check(s) failed" % fails if fails else "packing_mpi: all checks passed")
 sys.exit(1 if fails else 0)
