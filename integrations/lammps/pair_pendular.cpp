@@ -397,12 +397,13 @@ void PairPendular::settings(int narg, char** arg) {
   std::vector<std::string> a(arg, arg + narg);
   spec s;
   std::size_t k = 0;
+  // n words from position k: the keyword and its n - 1 values
   auto need = [&](std::size_t n, const char* what) {
     if (k + n > a.size())
-      error->all(FLERR, "pair_style pendular: `{}` needs {} value(s); usage: {}", what, n, usage);
+      error->all(FLERR, "pair_style pendular: `{}` needs {} value(s); usage: {}", what, n - 1, usage);
   };
   auto num = [&](std::size_t at) { return utils::numeric(FLERR, a[at].c_str(), false, lmp); };
-  need(1, "contact model");
+  if (a.empty()) error->all(FLERR, "pair_style pendular: no contact model; usage: {}", usage);
   if (a[k] == "hooke") {
     need(5, "hooke");
     s.contact = spec::contact_kind::hooke;
@@ -538,6 +539,12 @@ void PairPendular::settings(int narg, char** arg) {
     }
   }
   if (!have_friction) error->all(FLERR, "pair_style pendular: `friction MU` is required (MU = 0 for none)");
+  const bool known = s.law == "tabulated" || s.law == "gorge" ||
+                     std::find(force::closed_form_names.begin(), force::closed_form_names.end(), s.law) !=
+                         force::closed_form_names.end();
+  if (have_capillary && !known)
+    error->all(FLERR, "pair_style pendular: capillary law = {}: allowed richefeu, soulie, willett, willett-simple, "
+               "lambert, rabinovich, mikami, weigert, tabulated, gorge (constant suction)", s.law);
   if (!have_capillary)
     error->all(FLERR, "pair_style pendular: `capillary LAW ...` is required; laws: richefeu, soulie, willett, "
                "willett-simple, lambert, rabinovich, mikami, weigert, tabulated, gorge (constant suction)");

@@ -38,3 +38,19 @@ if(PENDULAR_PYTHON3)
                          PASS_REGULAR_EXPRESSION "spheres 2352, bridges [1-9][0-9]*, ")
   endif()
 endif()
+
+# Bad input is refused with a LAMMPS error naming the keyword, value and range.
+foreach(_case theta newton film volume)
+  add_test(NAME lammps/refuse_${_case}
+           COMMAND pendular-lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/refuse/${_case}.in -var dir
+                   ${CMAKE_CURRENT_SOURCE_DIR}/refuse -log none -echo none)
+  set_tests_properties(lammps/refuse_${_case} PROPERTIES LABELS lammps)
+endforeach()
+set_tests_properties(lammps/refuse_theta PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair_style pendular: .*invalid parameter theta = 2: allowed range \\[0, 0.87")
+set_tests_properties(lammps/refuse_newton PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair pendular: needs newton off")
+set_tests_properties(lammps/refuse_film PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair pendular: needs the per-atom film volume d_film")
+set_tests_properties(lammps/refuse_volume PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair pendular: radii .* invalid parameter V/R_D\\^3 = 8000: allowed range")
