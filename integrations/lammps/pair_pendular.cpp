@@ -146,9 +146,10 @@ void engine_t<M>::compute(PairPendular& p) {
   // its film, whatever the order of the pairs. Each owned atom's pairs are all in this
   // rank's list (newton off), so its count is complete; ghosts get theirs, with their
   // films, by one forward communication.
+  // (Constant suction draws on the reservoir, not the films: no counts.)
   double* cand = p.cand.data();
   std::fill(cand, cand + nlocal, 0.0);
-  for (int ii = 0; ii < inum; ++ii) {
+  for (int ii = 0; ii < (M::capillary_type::suction_controlled ? 0 : inum); ++ii) {
     const int i = ilist[ii];
     const int* jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -229,8 +230,8 @@ void engine_t<M>::compute(PairPendular& p) {
         dfilm[i] += i_lo ? d_lo : d_hi;
         if (j < nlocal) dfilm[j] += i_lo ? d_hi : d_lo;
       }
+      if (counts) drawn_sum += drawn;
       if (commit) {
-        if (counts) drawn_sum += drawn;
         std::memcpy(&values[doubles * jj], static_cast<const void*>(&st), sizeof st);
         touch[jj] = (st.bond.alive || out.contact || (keep_broken && st.bond.broken)) ? 1 : 0;
         if (counts) {
@@ -282,7 +283,7 @@ void engine_t<M>::compute(PairPendular& p) {
   p.pvector[3] = n_contacts;
   p.pvector[4] = p.n_formed;
   p.pvector[5] = p.n_ruptured;
-  p.pvector[6] = static_cast<double>(p.drawn);
+  p.pvector[6] = static_cast<double>(commit ? p.drawn : p.drawn + drawn_sum);
   p.pvector[7] = negative;
 }
 

@@ -17,6 +17,11 @@ if(PENDULAR_MPIEXEC AND PENDULAR_PYTHON3)
                    ${CMAKE_CURRENT_SOURCE_DIR}/../examples/wet_packing.in ${PENDULAR_MPIEXEC}
                    ${CMAKE_CURRENT_BINARY_DIR}/packing_mpi)
   set_tests_properties(lammps/packing_mpi PROPERTIES TIMEOUT 600)
+  add_test(NAME lammps/packing_mpi_suction
+           COMMAND ${PENDULAR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/packing_mpi.py $<TARGET_FILE:pendular-lmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../examples/wet_packing.in ${PENDULAR_MPIEXEC}
+                   ${CMAKE_CURRENT_BINARY_DIR}/packing_mpi_suction suction)
+  set_tests_properties(lammps/packing_mpi_suction PROPERTIES TIMEOUT 600 LABELS lammps)
 else()
   message(STATUS "pendular: LAMMPS MPI test skipped (no mpirun or /usr/bin/python3)")
 endif()

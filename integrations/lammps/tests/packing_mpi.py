@@ -5,16 +5,21 @@ every output step, forces, films and kinetic energy equal to round-off, and the 
 (films + bridges over all ranks) conserved to 1e-12 relative over a run with many
 ruptures. The references are the other run and the initial liquid, never the style.
 
-usage: packing_mpi.py PENDULAR_LMP INPUT MPIEXEC WORKDIR"""
+usage: packing_mpi.py PENDULAR_LMP INPUT MPIEXEC WORKDIR [suction]
+  suction: a smaller scene (8 x 8 x 4 sites, 2000 steps) at constant suction (law
+  gorge, 2000 Pa), where films + bridges - drawn from the reservoir is conserved."""
 import os
 import subprocess
 import sys
 
 lmp, inp, mpiexec, work = sys.argv[1:5]
+suction = len(sys.argv) > 5 and sys.argv[5] == "suction"
 os.makedirs(work, exist_ok=True)
-steps, every = 6000, 500
+steps, every = (2000, 500) if suction else (6000, 500)
+scene = (["-var", "nx", "8", "-var", "nz", "4", "-var", "cap", "gorge gamma 0.072 theta_deg 10 suction 2000"]
+         if suction else [])
 common = ["-in", inp, "-var", "steps", str(steps), "-var", "every", str(every), "-var", "v0", "0.5",
-          "-var", "dump", "1", "-var", "dumpevery", "1000", "-log", "none", "-echo", "none"]
+          "-var", "dump", "1", "-var", "dumpevery", "1000", "-log", "none", "-echo", "none"] + scene
 
 
 def run(cmd, dump):
@@ -65,11 +70,11 @@ check(ke < 1e-10, "kinetic energy, serial vs 2 ranks: max relative difference %.
 for name, rows in (("serial", rs), ("2 ranks", rm)):
     L0 = rows[0][7]
     drift = max(abs(r[7] - L0) / L0 for r in rows)
-    check(drift < 1e-12, "%s: liquid (films + bridges) conserved, max relative drift %.3g (< 1e-12)" % (name, drift))
+    check(drift < 1e-12, "%s: liquid (films + bridges - drawn) conserved, max relative drift %.3g (< 1e-12)" % (name, drift))
 check(all(r[8] == 0 for r in rs + rm), "no negative film in either run")
 ruptures = rs[-1][6]
 check(ruptures >= 100, "ruptures in the run: %d (>= 100)" % ruptures)
-check(rs[-1][1] >= 2000, "spheres: %d (>= 2000)" % rs[-1][1])
+check(rs[-1][1] >= (256 if suction else 2000), "spheres: %d" % rs[-1][1])
 check(sorted(a_s) == sorted(a_m), "dumps at the same steps: %s" % sorted(a_s))
 # Round-off of the force sums (their order differs between 1 and 2 ranks) grows along
 # the trajectory, as in any granular run: tight early, looser later.
