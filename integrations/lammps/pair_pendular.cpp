@@ -98,7 +98,12 @@ class engine {
 template <class M>
 class engine_t final : public engine {
  public:
-  explicit engine_t(M m) : m_(std::move(m)) {}
+  explicit engine_t(M m) : m_(std::move(m)) {
+    const state s{};
+    const auto* base = reinterpret_cast<const unsigned char*>(&s);
+    alive_at_ = static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&s.bond.alive) - base);
+    broken_at_ = static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&s.bond.broken) - base);
+  }
   using state = typename M::pair_state;
   static constexpr int doubles = static_cast<int>((sizeof(state) + sizeof(double) - 1) / sizeof(double));
   int state_doubles() const override { return doubles; }
@@ -109,6 +114,7 @@ class engine_t final : public engine {
 
  private:
   M m_;
+  std::size_t alive_at_ = 0, broken_at_ = 0;  // byte offsets of the bond's flags in a state
 };
 
 template <class M>
@@ -161,10 +167,12 @@ void engine_t<M>::compute(PairPendular& p) {
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rsum = radius[i] + radius[j];
       if (rsq >= rsum * rsum || !(rsum - std::sqrt(rsq) > 0)) continue;  // interact()'s contact test
-      if (touch[jj]) {
-        state st;
-        std::memcpy(static_cast<void*>(&st), &values[doubles * jj], sizeof st);
-        if (!m_.capillary.may_form(st.bond, false)) continue;
+      if (touch[jj]) {  // only the bond's two flags are read (the state is larger)
+        typename M::capillary_type::state_type b{};
+        const auto* at = reinterpret_cast<const unsigned char*>(&values[doubles * jj]);
+        std::memcpy(&b.alive, at + alive_at_, sizeof b.alive);
+        std::memcpy(&b.broken, at + broken_at_, sizeof b.broken);
+        if (!m_.capillary.may_form(b, false)) continue;
       }
       cand[i] += 1;
       if (j < nlocal) cand[j] += 1;
