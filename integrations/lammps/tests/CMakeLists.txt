@@ -54,3 +54,10 @@ set_tests_properties(lammps/refuse_film PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: needs the per-atom film volume d_film")
 set_tests_properties(lammps/refuse_volume PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: radii .* invalid parameter V/R_D\\^3 = 8000: allowed range")
+
+# The same scene in LAMMPS and in pendular's stepper: the same trajectory over the
+# first 3,000 steps (docs/lammps.md has the longer, statistical comparison).
+add_executable(test_lammps_stepper_compare stepper_compare.cpp)
+target_link_libraries(test_lammps_stepper_compare PRIVATE pendular_lammps pendular_internal)
+add_test(NAME lammps/stepper_compare COMMAND test_lammps_stepper_compare first 3000 250)
+set_tests_properties(lammps/stepper_compare PROPERTIES LABELS lammps)
