@@ -162,18 +162,20 @@ void engine_t<M>::compute(PairPendular& p) {
     const int* touch = firsttouch[i];
     const double* values = firstvalue[i];
     for (int jj = 0; jj < jnum; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double rsum = radius[i] + radius[j];
-      if (rsq >= rsum * rsum || !(rsum - std::sqrt(rsq) > 0)) continue;  // interact()'s contact test
-      if (touch[jj]) {  // only the bond's two flags are read (the state is larger)
+      // the bond first (only its two flags: the state is larger): in a packing most
+      // listed pairs hold a bridge, and need no geometry here
+      if (touch[jj]) {
         typename M::capillary_type::state_type b{};
         const auto* at = reinterpret_cast<const unsigned char*>(&values[doubles * jj]);
         std::memcpy(&b.alive, at + alive_at_, sizeof b.alive);
         std::memcpy(&b.broken, at + broken_at_, sizeof b.broken);
         if (!m_.capillary.may_form(b, false)) continue;
       }
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double rsum = radius[i] + radius[j];
+      if (rsq >= rsum * rsum || !(rsum - std::sqrt(rsq) > 0)) continue;  // interact()'s contact test
       cand[i] += 1;
       if (j < nlocal) cand[j] += 1;
     }
