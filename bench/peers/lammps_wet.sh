@@ -25,6 +25,7 @@ loose_steps=${4:-20000}
 reps=${5:-3}
 big_steps=${6:-300}
 [ -x "$lmp" ] || { echo "lammps_wet.sh: $lmp is not an executable (build integrations/lammps)" >&2; exit 1; }
+lmp=$(cd "$(dirname "$lmp")" && pwd)/$(basename "$lmp")  # the runs start in a scratch directory
 if [ "$bin" != - ] && [ ! -x "$bin" ]; then
   echo "lammps_wet.sh: $bin not built (cmake --preset bench; cmake --build build/bench --target dem_throughput)" >&2
   exit 1
