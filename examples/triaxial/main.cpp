@@ -3,7 +3,8 @@
 //
 //   triaxial [--n N] [--suction kPa | --dry] [--confining kPa] [--strain eps]
 //            [--inertial I] [--E Pa] [--meniscus toroidal|exact] [--seed k]
-//            [--out DIR] [--sweep]
+//            [--friction-limit contact|contact_capillary|contact_capillary_viscous]
+//            [--wet-only] [--out DIR] [--sweep]
 //
 // Default: 2,000 spheres (d uniform in 18-22 um, rho 2500, Hertz-Mindlin with
 // E softened to 0.1 GPa, nu 0.25, e 0.2, mu 0.5), sigma_3 = 10 kPa, dry and wet
@@ -46,18 +47,24 @@ void row(std::FILE* f, const sc::triaxial_row& r) {
                r.unbalanced);
   std::fflush(f);
 }
+const char* limit_name(dem::friction_limit l) {
+  return l == dem::friction_limit::contact             ? "contact"
+         : l == dem::friction_limit::contact_capillary ? "contact_capillary"
+                                                       : "contact_capillary_viscous";
+}
 void print_summary(std::FILE* f, const char* label, const sc::triaxial_config& c, const sc::triaxial_summary& s) {
   std::fprintf(f,
-               "%s: n = %zu, sigma_3 = %.4g kPa, suction = %.4g kPa, dt = %.3g s (end %.3g s), eps_dot = %.3g 1/s, I = %.2g, steps = %llu\n"
+               "%s: n = %zu, sigma_3 = %.4g kPa, suction = %.4g kPa, friction limit %s, seed %u, dt = %.3g s (end %.3g s), eps_dot = %.3g 1/s, I = %.2g, steps = %llu\n"
                "  start: e0 = %.4f, p0 = %.4g kPa, S_r0 = %.4g %%\n"
                "  critical state (mean over eps_1 in [%.2f, %.2f]): q = %.4g kPa, p = %.4g kPa, p_cont = %.4g kPa,"
-               " M = q/p = %.4f, e = %.4f, S_r = %.4g %%\n"
+               " q_cont = %.4g kPa, M = q/p = %.4f, q_cont/p_cont = %.4f, e = %.4f, S_r = %.4g %%\n"
                "  omega_s = %.3f, omega_w = %.3f, dD^s = %.4f, dG^sf = %.4f, dD^sG^sf = %.4f, dD^w = %.4f,"
                " M_s(Eq.20) = %.4f, M_w(Eq.21) = %.4f\n"
                "  unbalanced force ratio: mean %.4g, max %.4g\n",
-               label, c.n, c.confining / 1e3, c.suction / 1e3, s.dt, s.dt_end, s.strain_rate, s.inertial,
+               label, c.n, c.confining / 1e3, c.suction / 1e3, limit_name(c.limit), static_cast<unsigned>(c.seed), s.dt, s.dt_end, s.strain_rate, s.inertial,
                static_cast<unsigned long long>(s.steps), s.e0, s.p0 / 1e3, 100 * s.S_r0, c.strain_max * 2 / 3,
-               c.strain_max, s.q / 1e3, s.p / 1e3, s.p_cont / 1e3, s.M, s.e, 100 * s.S_r, s.Z_s, s.Z_w, s.dDs,
+               c.strain_max, s.q / 1e3, s.p / 1e3, s.p_cont / 1e3, s.q_cont / 1e3, s.M,
+               s.p_cont > 0 ? s.q_cont / s.p_cont : 0.0, s.e, 100 * s.S_r, s.Z_s, s.Z_w, s.dDs,
                s.dG, s.dDsG, s.dDw, s.M_s_sff, s.M_w_sff, s.uf_mean, s.uf_max);
 }
 
@@ -108,7 +115,7 @@ int main(int argc, char** argv) {
   c.progress = print_progress;
   std::string out = "triaxial-out";
   double suction_kpa = 100;
-  bool dry_only = false, sweep = false, n_set = false;
+  bool dry_only = false, wet_only = false, sweep = false, n_set = false;
   // option values are parsed strictly (pendular/core/text.hpp): a value that is not a
   // finite number (an integer for --n, --seed) is a usage error naming the option
   try {
@@ -125,6 +132,7 @@ int main(int argc, char** argv) {
       if (a == "--n") { c.n = text::option_integer<std::size_t>(a, val(), 1); n_set = true; }
       else if (a == "--suction") suction_kpa = num();
       else if (a == "--dry") dry_only = true;
+      else if (a == "--wet-only") wet_only = true;
       else if (a == "--confining") c.confining = 1e3 * num();
       else if (a == "--strain") c.strain_max = num();
       else if (a == "--inertial") c.inertial = num();
@@ -135,6 +143,15 @@ int main(int argc, char** argv) {
         if (m == "exact") c.meniscus = force::meniscus_model::exact;
         else if (m == "toroidal") c.meniscus = force::meniscus_model::toroidal;
         else throw invalid_parameter("--meniscus", "'" + std::string(m) + "'", "toroidal or exact");
+      }
+      else if (a == "--friction-limit") {
+        const std::string_view m = val();
+        if (m == "contact") c.limit = dem::friction_limit::contact;
+        else if (m == "contact_capillary") c.limit = dem::friction_limit::contact_capillary;
+        else if (m == "contact_capillary_viscous") c.limit = dem::friction_limit::contact_capillary_viscous;
+        else
+          throw invalid_parameter("--friction-limit", "'" + std::string(m) + "'",
+                                  "contact, contact_capillary or contact_capillary_viscous");
       }
       else if (a == "--out") out = val();
       else if (a == "--sweep") sweep = true;
@@ -154,6 +171,15 @@ int main(int argc, char** argv) {
       std::FILE* sf = std::fopen((out + "/summary.txt").c_str(), "w");
       sc::triaxial_config cd = c;
       cd.suction = 0;
+      if (wet_only && !dry_only) {
+        sc::triaxial_config cw = c;
+        cw.suction = 1e3 * suction_kpa;
+        const auto sw = run_one(cw, pk, out + "/triaxial_wet.csv");
+        print_summary(stdout, "wet", cw, sw);
+        if (sf) print_summary(sf, "wet", cw, sw);
+        if (sf) std::fclose(sf);
+        return 0;
+      }
       const auto sd = run_one(cd, pk, out + "/triaxial_dry.csv");
       print_summary(stdout, "dry", cd, sd);
       if (sf) print_summary(sf, "dry", cd, sd);

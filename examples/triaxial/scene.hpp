@@ -94,6 +94,10 @@ struct triaxial_config {
   double mu = 0.5;                        // seed
   double mu_prep = 0.1;                   // friction during the dry consolidation (denser start)
   double mu_wall = 0;                     // seed: "smooth rigid wall boundaries"
+  // what the Coulomb limit mu N counts between spheres in the wet shear
+  // (wet/friction.hpp); the library default counts the capillary pull. The seed does
+  // not state its rule (Hertz-Mindlin with the bridge force added, Sec. 2.1).
+  friction_limit limit = friction_limit::contact_capillary_viscous;
   double confining = 10e3;                // sigma_3, Pa
   double suction = 0;                     // Pa; 0 = dry
   double gamma = 0.073, theta = 0;        // seed: T = 0.073 N/m, theta = 0
@@ -126,7 +130,7 @@ struct triaxial_summary {
   double e0 = 0, p0 = 0;                   // after consolidation (and wetting)
   double S_r0 = 0;
   // critical state: means over the last third of the strain
-  double q = 0, p = 0, p_cont = 0, e = 0, S_r = 0, Z_s = 0, Z_w = 0;
+  double q = 0, p = 0, p_cont = 0, q_cont = 0, e = 0, S_r = 0, Z_s = 0, Z_w = 0;
   double M = 0;                            // q / p
   double dDs = 0, dG = 0, dDsG = 0, dDw = 0, M_s_sff = 0, M_w_sff = 0;
   double uf_mean = 0, uf_max = 0;          // unbalanced force ratio during shear
@@ -462,6 +466,7 @@ std::vector<triaxial_row> shear(const triaxial_config& c, const triaxial_packing
       sum.q += r.q;
       sum.p += r.p;
       sum.p_cont += r.p_cont;
+      sum.q_cont += r.q_cont;
       sum.e += r.e;
       sum.S_r += r.S_r;
       sum.Z_s += r.Z_s;
@@ -476,7 +481,7 @@ std::vector<triaxial_row> shear(const triaxial_config& c, const triaxial_packing
     sum.uf_mean = rows.empty() ? 0 : uf / double(rows.size());
     if (nlast > 0) {
       const double k = 1.0 / double(nlast);
-      for (double* v : {&sum.q, &sum.p, &sum.p_cont, &sum.e, &sum.S_r, &sum.Z_s, &sum.Z_w, &sum.dDs, &sum.dG,
+      for (double* v : {&sum.q, &sum.p, &sum.p_cont, &sum.q_cont, &sum.e, &sum.S_r, &sum.Z_s, &sum.Z_w, &sum.dDs, &sum.dG,
                         &sum.dDsG, &sum.dDw, &sum.M_s_sff, &sum.M_w_sff})
         *v *= k;
       sum.M = sum.p > 0 ? sum.q / sum.p : 0;
@@ -494,7 +499,7 @@ std::vector<triaxial_row> shear(const triaxial_config& c, const triaxial_packing
     const force::gorge<double> direct(c.gamma, c.theta, c.suction, c.meniscus);
     force::gorge_table<double> tab(direct, Rmin, Rmax);
     simulation<detail::wet_model> sim(
-        detail::wet_model(detail::contact_law(c), friction<double>(c.mu),
+        detail::wet_model(detail::contact_law(c), friction<double>(c.mu, c.limit),
                           capillary_suction<force::gorge_table<double>>(tab, bond_creation::at_preparation))
             .with_wall_contact(hmw)
             .with_wall_friction(friction<double>(c.mu_wall)),
