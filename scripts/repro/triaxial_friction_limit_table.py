@@ -2,10 +2,11 @@
 """Tables of the triaxial friction-limit study (scripts/repro/triaxial_friction_limit.sh)
 beside [CriticalStateDEM] Table 2 and Eqs. 12, 13, 15.
 
-    scripts/repro/triaxial_friction_limit_table.py [DIR]
+    scripts/repro/triaxial_friction_limit_table.py [--confining 10,40] [DIR]
 
 DIR (default docs/examples/data/triaxial-friction-limit) holds the study's <name>.txt
-summaries; the Markdown tables go to stdout. Stresses in kPa, compression positive.
+summaries; the Markdown tables go to stdout. --confining keeps only the runs at the
+listed sigma_3 (kPa), for the dry fit and the M_w fits too. Stresses in kPa, compression positive.
 Per wet run: M = q/p, q_cont/p_cont, e, S_r, p_cap = p - p_cont (< 0), the one-point
 M_w of Eq. 12, (q - M_s p_cont) / (p - p_cont), with the paper's M_s = 0.73 and with
 the dry M of the same confining stress; Eq. 13 with Table 2's M_w and M_s = 0.73; Eq. 15
@@ -53,8 +54,15 @@ def parse(path):
 
 
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else "docs/examples/data/triaxial-friction-limit"
+    args = sys.argv[1:]
+    keep = None
+    if len(args) >= 2 and args[0] == "--confining":
+        keep = {float(v) for v in args[1].split(",")}
+        args = args[2:]
+    d = args[0] if args else "docs/examples/data/triaxial-friction-limit"
     runs = [parse(p) for p in sorted(glob.glob(os.path.join(d, "*.txt")))]
+    if keep is not None:
+        runs = [r for r in runs if r["conf"] in keep]
     if not runs:
         raise SystemExit(f"no *.txt in {d}")
     dry = {r["conf"]: r for r in runs if r["S"] == 0}
