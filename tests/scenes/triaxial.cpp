@@ -61,3 +61,29 @@ TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean s
     CHECK(rows->back().q > 0);
   }
 }
+
+// [CriticalStateDEM] Fig. 6d: q_cont against p_cont is one line for all suctions and the
+// dry case. The friction limit decides it (docs/reproduction.md, 4,000-sphere study in
+// docs/examples/data/triaxial-friction-limit/): with the capillary pull counted as
+// normal load (the library default) a wet contact carries more tangential force, so the
+// contact stress ratio of the same packing sheared at the same suction exceeds that of
+// the contact-only limit, which stays nearer the dry M.
+TEST_CASE("triaxial: the capillary pull in the friction limit raises the wet contact stress ratio") {
+  sc::triaxial_config c;
+  c.n = 300;
+  c.strain_max = 0.1;
+  c.confining = 10e3;
+  c.rows = 40;
+  const auto pk = sc::consolidate(c);
+  sc::triaxial_summary dry, with_pull, contact_only;
+  (void)sc::shear(c, pk, dry, [](const sc::triaxial_row&) {});
+  sc::triaxial_config cw = c;
+  cw.suction = 100e3;
+  (void)sc::shear(cw, pk, with_pull, [](const sc::triaxial_row&) {});
+  cw.limit = wet::friction_limit::contact;
+  (void)sc::shear(cw, pk, contact_only, [](const sc::triaxial_row&) {});
+  const double r_pull = with_pull.q_cont / with_pull.p_cont, r_contact = contact_only.q_cont / contact_only.p_cont;
+  MESSAGE("q_cont/p_cont: default limit " << r_pull << ", contact limit " << r_contact << ", dry M " << dry.M);
+  CHECK(r_pull > r_contact);
+  CHECK(std::abs(r_contact - dry.M) < std::abs(r_pull - dry.M));
+}
