@@ -44,7 +44,6 @@ add_library(pendular_lammps SHARED pair_pendular.cpp)
 target_include_directories(pendular_lammps SYSTEM PUBLIC ${PENDULAR_LAMMPS_HEADERS})
 target_include_directories(pendular_lammps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pendular_lammps PUBLIC LAMMPS::lammps PRIVATE pendular_internal)
-# The style's symbols need not be exported besides the register function.
 set_target_properties(pendular_lammps PROPERTIES OUTPUT_NAME pendular_lammps)
 
 add_executable(pendular-lmp pendular_lmp.cpp)

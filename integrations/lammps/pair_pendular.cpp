@@ -407,6 +407,8 @@ const char* const usage =
 void PairPendular::settings(int narg, char** arg) {
   std::vector<std::string> a(arg, arg + narg);
   spec s;
+  film_name = "film";  // a redefined style starts from the defaults
+  cutoff_user = 0;
   std::size_t k = 0;
   // n words from position k: the keyword and its n - 1 values
   auto need = [&](std::size_t n, const char* what) {
@@ -641,6 +643,9 @@ void PairPendular::init_style() {
   MPI_Allreduce(&lo, &rad_min, 1, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&hi, &rad_max, 1, MPI_DOUBLE, MPI_MAX, world);
   if (!(rad_max > 0)) error->all(FLERR, "pair pendular: no atoms with a radius > 0 when the run starts");
+  if (!(rad_min > 0))
+    error->all(FLERR, "pair pendular: an atom of radius {} m: allowed > 0 m (point particles carry no bridge)",
+               rad_min);
   rupture_max = 0;
   constexpr int n = 6;
   for (int p = 0; p < n; ++p)
@@ -661,6 +666,10 @@ double PairPendular::init_one(int /*i*/, int /*j*/) {
   // 2 % margin over the sampled rupture gaps (the rupture gap is smooth in the
   // radii); a bridge beyond the cut-off stops the run with an error (compute()).
   const double auto_cut = 2 * rad_max + 1.02 * rupture_max;
+  // a smaller cut-off would drop contacts or bridges of the radii present without a word
+  if (cutoff_user > 0 && cutoff_user < 2 * rad_max + rupture_max)
+    error->all(FLERR, "pair pendular: cutoff = {} m: allowed >= {} m (2 r_max + the largest rupture gap of the radii "
+               "present, {} m and {} m)", cutoff_user, 2 * rad_max + rupture_max, rad_max, rupture_max);
   return cutoff_user > 0 ? cutoff_user : auto_cut;
 }
 

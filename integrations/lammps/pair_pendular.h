@@ -4,7 +4,7 @@
 //
 // Syntax and behaviour: docs/lammps.md. The style is registered at run time (Debian's
 // LAMMPS has no PLUGIN package): pendular-lmp does it before reading the input, Python
-// calls pendular_lammps_register() (register.cpp) through ctypes.
+// calls pendular_lammps_register() (end of pair_pendular.cpp) through ctypes.
 #pragma once
 
 #include <memory>
