@@ -72,8 +72,12 @@ struct spec {
   double mu = 0;
   wet::friction_limit limit = wet::friction_limit::contact_capillary_viscous;
   std::string law;
-  double gamma = -1, theta = -1, volume = -1, min_fraction = 0.01;
-  double suction = -1;  // law gorge: constant suction (Pa)
+  double gamma = 0, theta = 0, volume = 0, min_fraction = 0.01;
+  // which keywords were given (a value of any sign is checked by the law, not mistaken
+  // for an absent one)
+  bool gamma_set = false, theta_set = false, volume_set = false, suction_set = false, meniscus_set = false,
+       min_fraction_set = false;
+  double suction = 0;  // law gorge: constant suction (Pa)
   force::meniscus_model meniscus = force::meniscus_model::toroidal;
   std::optional<bridge::rupture_rule> rupture;
   std::string table;
@@ -316,8 +320,10 @@ std::unique_ptr<engine> make_engine(const spec& s, const C& c, const Cap& cap) {
 
 template <class C, class L>
 std::unique_ptr<engine> constant_volume(const spec& s, const C& c, const L& law) {
-  if (s.volume < 0) throw invalid_parameter("volume", std::string("(none)"), "`volume V` (bridge volume, m^3)");
-  if (s.suction >= 0)
+  if (!s.volume_set) throw invalid_parameter("volume", std::string("(none)"), "`volume V` (bridge volume, m^3)");
+  if (s.meniscus_set)
+    throw invalid_parameter("meniscus", std::string("given"), "only with law gorge (constant suction)");
+  if (s.suction_set)
     throw invalid_parameter("suction", s.suction, "only with law gorge (constant suction); law " + s.law +
                                                       " holds the bridge volume constant");
   return make_engine(s, c, wet::capillary<L>(law, s.volume, wet::bond_creation::at_contact, s.reform, s.min_fraction));
@@ -334,8 +340,13 @@ std::unique_ptr<engine> with_law(const spec& s, const C& c) {
     return constant_volume(s, c, force::tabulated<double>(s.gamma, s.theta, t));
   }
   if (s.law == "gorge") {
-    if (s.suction < 0) throw invalid_parameter("suction", std::string("(none)"), "`suction S` (Pa > 0) for law gorge");
-    if (s.volume >= 0)
+    if (!s.suction_set)
+      throw invalid_parameter("suction", std::string("(none)"), "`suction S` (Pa > 0) for law gorge");
+    if (s.min_fraction_set)
+      throw invalid_parameter("min_fraction", s.min_fraction, "none for law gorge (no films are drawn)");
+    if (!s.table.empty())
+      throw invalid_parameter("table", s.table, "only with law tabulated");
+    if (s.volume_set)
       throw invalid_parameter("volume", s.volume, "none for law gorge (the suction sets the bridge volume)");
     if (s.rupture)
       throw invalid_parameter("rupture", std::string("given"), "none for law gorge (a bridge exists up to the "
@@ -344,6 +355,7 @@ std::unique_ptr<engine> with_law(const spec& s, const C& c) {
                                  force::gorge<double>(s.gamma, s.theta, s.suction, s.meniscus),
                                  wet::bond_creation::at_contact, s.reform));
   }
+  if (!s.table.empty()) throw invalid_parameter("table", s.table, "only with law tabulated");
   const auto law = force::make_closed_form<double>(s.law, s.gamma, s.theta, s.rupture);
   return std::visit([&](const auto& l) { return constant_volume(s, c, l); }, law);
 }
@@ -476,20 +488,26 @@ void PairPendular::settings(int narg, char** arg) {
         if (q == "gamma") {
           need(2, "gamma");
           s.gamma = num(k + 1);
+          s.gamma_set = true;
         } else if (q == "theta") {
           need(2, "theta");
           s.theta = num(k + 1);
+          s.theta_set = true;
         } else if (q == "theta_deg") {
           need(2, "theta_deg");
           s.theta = num(k + 1) * M_PI / 180.0;
+          s.theta_set = true;
         } else if (q == "volume") {
           need(2, "volume");
           s.volume = num(k + 1);
+          s.volume_set = true;
         } else if (q == "suction") {
           need(2, "suction");
           s.suction = num(k + 1);
+          s.suction_set = true;
         } else if (q == "meniscus") {
           need(2, "meniscus");
+          s.meniscus_set = true;
           if (a[k + 1] == "toroidal")
             s.meniscus = force::meniscus_model::toroidal;
           else if (a[k + 1] == "exact")
@@ -499,6 +517,7 @@ void PairPendular::settings(int narg, char** arg) {
         } else if (q == "min_fraction") {
           need(2, "min_fraction");
           s.min_fraction = num(k + 1);
+          s.min_fraction_set = true;
         } else if (q == "table") {
           need(2, "table");
           s.table = a[k + 1];
@@ -515,8 +534,8 @@ void PairPendular::settings(int narg, char** arg) {
         }
         k += 2;
       }
-      if (s.gamma < 0) error->all(FLERR, "pair_style pendular: capillary needs `gamma G` (surface tension, N/m)");
-      if (s.theta < 0)
+      if (!s.gamma_set) error->all(FLERR, "pair_style pendular: capillary needs `gamma G` (surface tension, N/m)");
+      if (!s.theta_set)
         error->all(FLERR, "pair_style pendular: capillary needs `theta RAD` or `theta_deg DEG` (contact angle)");
     } else if (w == "bonds") {
       need(2, "bonds");
