@@ -62,7 +62,7 @@ def check(ok, what):
 
 (rs, a_s), (rm, a_m) = serial, mpi
 check(len(rs) == len(rm) == steps // every + 1, "thermo rows: %d and %d" % (len(rs), len(rm)))
-# columns: step atoms ke bridges contacts formed ruptured liquid negative-films
+# columns: step atoms ke bridges contacts formed ruptured liquid negative-films films
 for r1, r2 in zip(rs, rm):
     check(r1[3:7] == r2[3:7], "step %d: bridges, contacts, formed, ruptured %s vs %s" % (r1[0], r1[3:7], r2[3:7]))
 ke = max(abs(r1[2] - r2[2]) / r1[2] for r1, r2 in zip(rs, rm))
@@ -76,6 +76,13 @@ ruptures = rs[-1][6]
 check(ruptures >= 100, "ruptures in the run: %d (>= 100)" % ruptures)
 check(rs[-1][1] >= (256 if suction else 2000), "spheres: %d" % rs[-1][1])
 check(sorted(a_s) == sorted(a_m), "dumps at the same steps: %s" % sorted(a_s))
+# The style's film total against the per-atom films LAMMPS carries (the dump), at
+# every dumped step: the films the style sums are the ones that migrate.
+for name, rows, snaps in (("serial", rs, a_s), ("2 ranks", rm, a_m)):
+    by_step = {int(r[0]): r[9] for r in rows}
+    worst = max(abs(sum(v[9] for v in snaps[k].values()) - by_step[k]) / by_step[k] for k in snaps)
+    check(worst < 1e-12, "%s: sum of the dumped films = the style's film total, max relative difference %.3g "
+          "(< 1e-12)" % (name, worst))
 # Round-off of the force sums (their order differs between 1 and 2 ranks) grows along
 # the trajectory, as in any granular run: tight early, looser later.
 for step in sorted(a_s):
