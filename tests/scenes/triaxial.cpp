@@ -19,12 +19,20 @@
 using namespace pendular;
 namespace sc = triaxial_scene;
 
-TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean stress") {
+// 300 spheres at sigma_3 = 10 kPa, sheared to 10 % axial strain
+namespace {
+sc::triaxial_config small_config() {
   sc::triaxial_config c;
   c.n = 300;
   c.strain_max = 0.1;
   c.confining = 10e3;
   c.rows = 40;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean stress") {
+  const sc::triaxial_config c = small_config();
   const auto pk = sc::consolidate(c);
   sc::triaxial_summary dry, wet;
   std::vector<sc::triaxial_row> rd, rw;
@@ -69,11 +77,7 @@ TEST_CASE("triaxial: wet critical stress ratio exceeds the dry one at low mean s
 // contact stress ratio of the same packing sheared at the same suction exceeds that of
 // the contact-only limit, which stays nearer the dry M.
 TEST_CASE("triaxial: the capillary pull in the friction limit raises the wet contact stress ratio") {
-  sc::triaxial_config c;
-  c.n = 300;
-  c.strain_max = 0.1;
-  c.confining = 10e3;
-  c.rows = 40;
+  const sc::triaxial_config c = small_config();
   const auto pk = sc::consolidate(c);
   sc::triaxial_summary dry, with_pull, contact_only;
   (void)sc::shear(c, pk, dry, [](const sc::triaxial_row&) {});
