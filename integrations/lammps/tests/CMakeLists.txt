@@ -45,7 +45,7 @@ if(PENDULAR_PYTHON3)
 endif()
 
 # Bad input is refused with a LAMMPS error naming the keyword, value and range.
-foreach(_case theta newton film volume cutoff gamma table)
+foreach(_case theta newton film volume cutoff gamma table redefine)
   add_test(NAME lammps/refuse_${_case}
            COMMAND pendular-lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/refuse/${_case}.in -var dir
                    ${CMAKE_CURRENT_SOURCE_DIR}/refuse -log none -echo none)
@@ -57,6 +57,8 @@ set_tests_properties(lammps/refuse_newton PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: needs newton off")
 set_tests_properties(lammps/refuse_film PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: needs the per-atom film volume d_film")
+set_tests_properties(lammps/refuse_redefine PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair_style pendular: cannot be redefined after a run")
 set_tests_properties(lammps/refuse_gamma PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair_style pendular: .*invalid parameter gamma = -0.072: allowed range \\(0, inf\\)")
 set_tests_properties(lammps/refuse_table PROPERTIES PASS_REGULAR_EXPRESSION
