@@ -768,11 +768,17 @@ void PairPendular::read_restart_settings(FILE* fp) {
   int n = 0;
   if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  // the settings are a few dozen short words: anything else is a damaged file
+  if (n < 1 || n > 256)
+    error->all(FLERR, "pair pendular: restart file: settings word count = {}: allowed 1 to 256 (damaged file?)", n);
   std::vector<std::string> a(static_cast<std::size_t>(n));
   for (auto& s : a) {
     int len = 0;
     if (comm->me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
     MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len < 0 || len > 4096)
+      error->all(FLERR, "pair pendular: restart file: settings word length = {}: allowed 0 to 4096 (damaged file?)",
+                 len);
     s.resize(static_cast<std::size_t>(len));
     if (comm->me == 0 && len > 0) utils::sfread(FLERR, s.data(), 1, s.size(), fp, nullptr, error);
     if (len > 0) MPI_Bcast(s.data(), len, MPI_CHAR, 0, world);

@@ -7,6 +7,7 @@ target_link_libraries(test_lammps_restart PRIVATE pendular_lammps pendular_inter
 add_test(NAME lammps/restart_write COMMAND test_lammps_restart write ${CMAKE_CURRENT_BINARY_DIR}/restart.bin)
 add_test(NAME lammps/restart_read COMMAND test_lammps_restart read ${CMAKE_CURRENT_BINARY_DIR}/restart.bin)
 set_tests_properties(lammps/restart_write PROPERTIES LABELS lammps FIXTURES_SETUP lammps_restart)
+# A restart file with damaged pair settings is refused (needs /usr/bin/python3, found below).
 set_tests_properties(lammps/restart_read PROPERTIES LABELS lammps FIXTURES_REQUIRED lammps_restart)
 
 find_program(PENDULAR_MPIEXEC NAMES mpirun mpiexec)
@@ -28,6 +29,13 @@ endif()
 set_property(TEST lammps/two_spheres PROPERTY LABELS lammps)
 if(TEST lammps/packing_mpi)
   set_property(TEST lammps/packing_mpi PROPERTY LABELS lammps)
+endif()
+
+if(PENDULAR_PYTHON3)
+  add_test(NAME lammps/restart_damaged
+           COMMAND ${PENDULAR_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/restart_damaged.py $<TARGET_FILE:pendular-lmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/refuse ${CMAKE_CURRENT_BINARY_DIR}/restart_damaged)
+  set_tests_properties(lammps/restart_damaged PROPERTIES LABELS lammps)
 endif()
 
 # The Python route (python3-lammps, registration through ctypes): a smoke test that
