@@ -64,43 +64,32 @@ class lammps_run {
     const char* args[] = {"stepper_compare", "-log", "none", "-screen", "none", nullptr};
     lmp_ = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
     pendular_lammps_register(lmp_);
-    char c[512];
     for (const char* s : {"units si", "atom_style sphere", "atom_modify map array", "newton off",
                           "comm_modify vel yes", "boundary p p p"})
       cmd(s);
-    std::snprintf(c, sizeof c, "region box block 0 %.17g 0 %.17g 0 %.17g", L, L, L);
-    cmd(c);
+    cmdf("region box block 0 %.17g 0 %.17g 0 %.17g", L, L, L);
     cmd("create_box 1 box");
-    std::snprintf(c, sizeof c, "lattice sc %.17g origin 0.5 0.5 0.5", a);
-    cmd(c);
+    cmdf("lattice sc %.17g origin 0.5 0.5 0.5", a);
     cmd("create_atoms 1 box");
     // diameters and velocities from the id (golden-ratio sequences: any rank count)
     cmd("variable g atom id*0.6180339887498949-floor(id*0.6180339887498949)");
     cmd("variable d atom 0.8e-3+0.4e-3*v_g");
     cmd("set group all diameter v_d");
     cmd("set group all density 2500");
-    std::snprintf(c, sizeof c, "variable vx atom 2*%.17g*((id*0.7548776662466927-floor(id*0.7548776662466927))-0.5)", v0);
-    cmd(c);
-    std::snprintf(c, sizeof c, "variable vy atom 2*%.17g*((id*0.5698402909980532-floor(id*0.5698402909980532))-0.5)", v0);
-    cmd(c);
-    std::snprintf(c, sizeof c, "variable vz atom 2*%.17g*((id*0.3247179572447460-floor(id*0.3247179572447460))-0.5)", v0);
-    cmd(c);
+    cmdf("variable vx atom 2*%.17g*((id*0.7548776662466927-floor(id*0.7548776662466927))-0.5)", v0);
+    cmdf("variable vy atom 2*%.17g*((id*0.5698402909980532-floor(id*0.5698402909980532))-0.5)", v0);
+    cmdf("variable vz atom 2*%.17g*((id*0.3247179572447460-floor(id*0.3247179572447460))-0.5)", v0);
     cmd("velocity all set v_vx v_vy v_vz");
     cmd("fix liquid all property/atom d_film");
-    std::snprintf(c, sizeof c, "set group all d_film %.17g", film0);
-    cmd(c);
-    std::snprintf(c, sizeof c,
-                  "pair_style pendular hooke %.17g %.17g %.17g %.17g friction %.17g capillary willett gamma %.17g "
-                  "theta_deg %.17g volume %.17g bonds reversible lubrication %.17g %.17g",
-                  kn, kt, e_n, e_t, mu, gamma_, theta_deg, V, eta, s0);
-    cmd(c);
+    cmdf("set group all d_film %.17g", film0);
+    cmdf("pair_style pendular hooke %.17g %.17g %.17g %.17g friction %.17g capillary willett gamma %.17g "
+         "theta_deg %.17g volume %.17g bonds reversible lubrication %.17g %.17g",
+         kn, kt, e_n, e_t, mu, gamma_, theta_deg, V, eta, s0);
     cmd("pair_coeff * *");
-    std::snprintf(c, sizeof c, "neighbor %.17g bin", skin);
-    cmd(c);
+    cmdf("neighbor %.17g bin", skin);
     cmd("neigh_modify delay 0 every 1 check yes");
     cmd("fix integrate all nve/sphere");
-    std::snprintf(c, sizeof c, "timestep %.17g", dt);
-    cmd(c);
+    cmdf("timestep %.17g", dt);
     cmd("compute wet all pair pendular");
     cmd("compute pv all pressure NULL virial");
     cmd("compute rot all erotate/sphere");
@@ -111,6 +100,13 @@ class lammps_run {
   lammps_run(const lammps_run&) = delete;
   lammps_run& operator=(const lammps_run&) = delete;
   void cmd(const std::string& c) { lmp_->input->one(c); }
+  // a command with numbers printed to the bit
+  template <class... A>
+  void cmdf(const char* format, A... values) {
+    char c[512];
+    std::snprintf(c, sizeof c, format, values...);
+    cmd(c);
+  }
   void run(int steps) { cmd("run " + std::to_string(steps) + " pre no post no"); }
   LAMMPS_NS::Atom& atom() { return *lmp_->atom; }
   int index(int tag) { return lmp_->atom->map(tag); }
