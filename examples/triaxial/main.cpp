@@ -4,7 +4,7 @@
 //   triaxial [--n N] [--suction kPa | --dry] [--confining kPa] [--strain eps]
 //            [--inertial I] [--E Pa] [--meniscus toroidal|exact] [--seed k]
 //            [--friction-limit contact|contact_capillary|contact_capillary_viscous]
-//            [--wet-only] [--out DIR] [--sweep]
+//            [--wet-only] [--mu-prep mu] [--packing FILE] [--out DIR] [--sweep]
 //
 // Default: 2,000 spheres (d uniform in 18-22 um, rho 2500, Hertz-Mindlin with
 // E softened to 0.1 GPa, nu 0.25, e 0.2, mu 0.5), sigma_3 = 10 kPa, dry and wet
@@ -13,12 +13,19 @@
 // (scripts docs/plots/triaxial.gp, docs/plots/triaxial_sweep.gp). --sweep: a small sample (500 spheres) at two
 // confining stresses and several suctions; fits M_w of seed 002 Eq. 12 with
 // M_s = 0.73 and with the measured dry M_s (theory/fit.hpp) and compares with
-// Table 2 (DIR/sweep.csv, DIR/sweep.txt).
+// Table 2 (DIR/sweep.csv, DIR/sweep.txt). --mu-prep: friction during the dry
+// consolidation (default 0.1; 0 gives a denser, 0.5 a looser start). --packing FILE:
+// the consolidated packing is read from FILE if it exists (its settings must be those
+// of the run), else consolidated and written there (atomically), so runs that differ
+// only in the shear (suction, friction limit) consolidate once.
 // Scene and measurements: examples/triaxial/scene.hpp; docs:
 // docs/examples/triaxial.md.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
+#include <unistd.h>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -38,13 +45,13 @@ namespace {
 void header(std::FILE* f) {
   std::fprintf(f,
                "strain,eps_v,q,p,p_cont,q_cont,p_cap,q_cap,sigma1,sigma3,q_over_p,e,S_r,Z_s,Z_w,dDs,dG,dDsG,dDw,"
-               "M_s_sff,M_w_sff,unbalanced\n");
+               "M_s_sff,M_w_sff,unbalanced,f_cont0,f_cap0,f_cap_max\n");
 }
 void row(std::FILE* f, const sc::triaxial_row& r) {
-  std::fprintf(f, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+  std::fprintf(f, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                r.strain, r.eps_v, r.q, r.p, r.p_cont, r.q_cont, r.p_cap, r.q_cap, r.sigma1, r.sigma3,
                r.p > 0 ? r.q / r.p : 0.0, r.e, r.S_r, r.Z_s, r.Z_w, r.dDs, r.dG, r.dDsG, r.dDw, r.M_s_sff, r.M_w_sff,
-               r.unbalanced);
+               r.unbalanced, r.f_cont0, r.f_cap0, r.f_cap_max);
   std::fflush(f);
 }
 const char* limit_name(dem::friction_limit l) {
@@ -54,18 +61,20 @@ const char* limit_name(dem::friction_limit l) {
 }
 void print_summary(std::FILE* f, const char* label, const sc::triaxial_config& c, const sc::triaxial_summary& s) {
   std::fprintf(f,
-               "%s: n = %zu, sigma_3 = %.4g kPa, suction = %.4g kPa, friction limit %s, seed %u, dt = %.3g s (end %.3g s), eps_dot = %.3g 1/s, I = %.2g, steps = %llu\n"
+               "%s: n = %zu, sigma_3 = %.4g kPa, suction = %.4g kPa, friction limit %s, mu_prep %.3g, seed %u, dt = %.3g s (end %.3g s), eps_dot = %.3g 1/s, I = %.2g, steps = %llu\n"
                "  start: e0 = %.4f, p0 = %.4g kPa, S_r0 = %.4g %%\n"
                "  critical state (mean over eps_1 in [%.2f, %.2f]): q = %.4g kPa, p = %.4g kPa, p_cont = %.4g kPa,"
                " q_cont = %.4g kPa, M = q/p = %.4f, q_cont/p_cont = %.4f, e = %.4f, S_r = %.4g %%\n"
                "  omega_s = %.3f, omega_w = %.3f, dD^s = %.4f, dG^sf = %.4f, dD^sG^sf = %.4f, dD^w = %.4f,"
                " M_s(Eq.20) = %.4f, M_w(Eq.21) = %.4f\n"
-               "  unbalanced force ratio: mean %.4g, max %.4g\n",
-               label, c.n, c.confining / 1e3, c.suction / 1e3, limit_name(c.limit), static_cast<unsigned>(c.seed), s.dt, s.dt_end, s.strain_rate, s.inertial,
+               "  unbalanced force ratio: mean %.4g, max %.4g\n"
+               "  forces: f_cont0 = %.4g N, f_cap0 = %.4g N, f_cap_max = %.4g N, Bo = f_cap_max / (p d_mean^2) = %.4g\n",
+               label, c.n, c.confining / 1e3, c.suction / 1e3, limit_name(c.limit), c.mu_prep, static_cast<unsigned>(c.seed), s.dt, s.dt_end, s.strain_rate, s.inertial,
                static_cast<unsigned long long>(s.steps), s.e0, s.p0 / 1e3, 100 * s.S_r0, c.strain_max * 2 / 3,
                c.strain_max, s.q / 1e3, s.p / 1e3, s.p_cont / 1e3, s.q_cont / 1e3, s.M,
                s.p_cont > 0 ? s.q_cont / s.p_cont : 0.0, s.e, 100 * s.S_r, s.Z_s, s.Z_w, s.dDs,
-               s.dG, s.dDsG, s.dDw, s.M_s_sff, s.M_w_sff, s.uf_mean, s.uf_max);
+               s.dG, s.dDsG, s.dDw, s.M_s_sff, s.M_w_sff, s.uf_mean, s.uf_max, s.f_cont0, s.f_cap0, s.f_cap_max,
+               s.p > 0 ? s.f_cap_max / (s.p * sc::mean_diameter(c) * sc::mean_diameter(c)) : 0.0);
 }
 
 sc::triaxial_summary run_one(const sc::triaxial_config& c, const sc::triaxial_packing& pk, const std::string& csv) {
@@ -108,6 +117,113 @@ void plots(const std::string& out, const char* script) {
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "triaxial: gnuplot failed\n");
 }
 
+
+sc::triaxial_packing consolidate_logged(const sc::triaxial_config& c) {
+  std::fprintf(stderr, "triaxial: consolidating %zu spheres to %.4g kPa\n", c.n, c.confining / 1e3);
+  return sc::consolidate(c);
+}
+
+// ---- packing files ------------------------------------------------------------------
+// Text: a title line, one line of the settings that decide the consolidation
+// (name=value), the box (lo, hi), the step, then "x y z R" per sphere [m, s]; numbers
+// with 17 digits, so a packing read back is the packing written, to the bit.
+constexpr const char* packing_title = "# pendular triaxial packing 1";
+
+std::vector<std::pair<std::string, double>> packing_settings(const sc::triaxial_config& c) {
+  return {{"n", double(c.n)},           {"seed", double(c.seed)},
+          {"confining", c.confining},   {"mu_prep", c.mu_prep},
+          {"mu_wall", c.mu_wall},       {"E", c.E},
+          {"nu", c.nu},                 {"restitution", c.restitution},
+          {"rho", c.rho},               {"d_min", c.d_min},
+          {"d_max", c.d_max},           {"inertial", c.inertial},
+          {"dt_safety", c.dt_safety},   {"dt_network", c.dt_network},
+          {"consolidation_tol", c.consolidation_tol}};
+}
+
+void write_packing(const std::string& path, const sc::triaxial_config& c, const sc::triaxial_packing& pk) {
+  const std::string tmp = path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write packing file '" + tmp + "'");
+  std::fprintf(f, "%s\n", packing_title);
+  for (const auto& [k, v] : packing_settings(c)) std::fprintf(f, "%s=%.17g ", k.c_str(), v);
+  std::fprintf(f, "\n%.17g %.17g %.17g %.17g %.17g %.17g\n%.17g\n", pk.lo[0], pk.lo[1], pk.lo[2], pk.hi[0], pk.hi[1],
+               pk.hi[2], pk.dt);
+  for (std::size_t i = 0; i < pk.R.size(); ++i)
+    std::fprintf(f, "%.17g %.17g %.17g %.17g\n", pk.x[i], pk.y[i], pk.z[i], pk.R[i]);
+  const bool ok = std::fflush(f) == 0 && std::ferror(f) == 0;
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error("cannot write packing file '" + tmp + "'");
+  std::filesystem::rename(tmp, path);  // readers never see a partial file
+}
+
+// Reads a packing written by write_packing; its settings must equal the run's
+// (parse_error naming the file, line and field otherwise).
+sc::triaxial_packing read_packing(const std::string& path, const sc::triaxial_config& c) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read packing file '" + path + "'");
+  std::string line;
+  long ln = 0;
+  auto next = [&]() -> std::string_view {
+    if (!std::getline(in, line)) throw parse_error(path, ln + 1, "unexpected end of file");
+    ++ln;
+    return line;
+  };
+  if (next() != packing_title) throw parse_error(path, ln, std::string("title: expected '") + packing_title + "'");
+  {
+    const auto tok = text::split_ws(next());
+    const auto want = packing_settings(c);
+    if (tok.size() != want.size())
+      throw parse_error(path, ln, "settings: expected " + std::to_string(want.size()) + " fields, found " +
+                                      std::to_string(tok.size()));
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      const auto eq = tok[i].find('=');
+      if (eq == std::string_view::npos || tok[i].substr(0, eq) != want[i].first)
+        throw parse_error(path, ln, "field " + std::to_string(i + 1) + ": expected '" + want[i].first + "=...'");
+      const double v = text::to_double(tok[i].substr(eq + 1), text::field_loc{path, ln, i + 1, want[i].first});
+      if (v != want[i].second) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "field %s: the packing has %.17g, this run needs %.17g (consolidate again: "
+                      "remove the file or name another)", want[i].first.c_str(), v, want[i].second);
+        throw parse_error(path, ln, buf);
+      }
+    }
+  }
+  sc::triaxial_packing pk;
+  {
+    const auto r = text::split_row(next(), path, ln, ' ');
+    r.expect_size(6);
+    for (int a = 0; a < 3; ++a) {
+      pk.lo[a] = r.number(std::size_t(a));
+      pk.hi[a] = r.number(std::size_t(a) + 3);
+    }
+    const auto d = text::split_row(next(), path, ln, ' ');
+    d.expect_size(1);
+    pk.dt = d.number(0);
+  }
+  for (std::size_t i = 0; i < c.n; ++i) {
+    const auto r = text::split_row(next(), path, ln, ' ');
+    r.expect_size(4);
+    pk.x.push_back(r.number(0));
+    pk.y.push_back(r.number(1));
+    pk.z.push_back(r.number(2));
+    pk.R.push_back(r.number(3));
+    if (!(pk.R.back() > 0)) throw parse_error(path, ln, "field 4 (R): radius must be > 0 m");
+  }
+  if (std::getline(in, line)) throw parse_error(path, ln + 1, "more spheres than n = " + std::to_string(c.n));
+  return pk;
+}
+
+sc::triaxial_packing load_or_consolidate(const sc::triaxial_config& c, const std::string& path) {
+  sc::check(c);
+  if (std::filesystem::exists(path)) {
+    std::fprintf(stderr, "triaxial: packing read from %s\n", path.c_str());
+    return read_packing(path, c);
+  }
+  auto pk = consolidate_logged(c);
+  write_packing(path, c, pk);
+  std::fprintf(stderr, "triaxial: packing written to %s\n", path.c_str());
+  return pk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,6 +231,7 @@ int main(int argc, char** argv) {
   c.progress = print_progress;
   std::string out = "triaxial-out";
   double suction_kpa = 100;
+  std::string packing_file;
   bool dry_only = false, wet_only = false, sweep = false, n_set = false;
   // option values are parsed strictly (pendular/core/text.hpp): a value that is not a
   // finite number (an integer for --n, --seed) is a usage error naming the option
@@ -156,6 +273,8 @@ int main(int argc, char** argv) {
       else if (a == "--out") out = val();
       else if (a == "--sweep") sweep = true;
       else if (a == "--quiet") c.progress = nullptr;
+      else if (a == "--mu-prep") c.mu_prep = num();
+      else if (a == "--packing") packing_file = val();
       else { std::fprintf(stderr, "triaxial: unknown option %s\n", argv[i]); return 64; }
     }
   } catch (const invalid_parameter& e) {
@@ -166,8 +285,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(out);
     if (!sweep) {
-      std::fprintf(stderr, "triaxial: consolidating %zu spheres to %.4g kPa\n", c.n, c.confining / 1e3);
-      const auto pk = sc::consolidate(c);
+      const auto pk = packing_file.empty() ? consolidate_logged(c) : load_or_consolidate(c, packing_file);
       std::FILE* sf = std::fopen((out + "/summary.txt").c_str(), "w");
       sc::triaxial_config cd = c;
       cd.suction = 0;

@@ -122,6 +122,8 @@ struct triaxial_row {
   double Z_s = 0, Z_w = 0;
   double dDs = 0, dG = 0, dDsG = 0, dDw = 0;
   double M_s_sff = 0, M_w_sff = 0;         // Eqs. 20, 21 from the anisotropies
+  double f_cont0 = 0, f_cap0 = 0;          // mean contact / capillary force, tr K (sff.hpp) [N]
+  double f_cap_max = 0;                    // largest capillary force in the sample [N]
   double unbalanced = 0;
 };
 
@@ -133,6 +135,7 @@ struct triaxial_summary {
   double q = 0, p = 0, p_cont = 0, q_cont = 0, e = 0, S_r = 0, Z_s = 0, Z_w = 0;
   double M = 0;                            // q / p
   double dDs = 0, dG = 0, dDsG = 0, dDw = 0, M_s_sff = 0, M_w_sff = 0;
+  double f_cont0 = 0, f_cap0 = 0, f_cap_max = 0;  // N
   double uf_mean = 0, uf_max = 0;          // unbalanced force ratio during shear
   std::uint64_t steps = 0;
 };
@@ -240,6 +243,12 @@ triaxial_row measure(const Sim& sim, const servo_box& bx, double Lz0, double V0)
   row.dDw = snap.sff_tensor.dDw;
   row.M_s_sff = snap.sff_tensor.M_s;
   row.M_w_sff = snap.sff_tensor.M_w;
+  row.f_cont0 = snap.sff_tensor.f_cont0;
+  row.f_cap0 = snap.sff_tensor.f_cap0;
+  for (const auto& r : recs)
+    row.f_cap_max = std::max(row.f_cap_max, std::sqrt(r.f_capillary[0] * r.f_capillary[0] +
+                                                      r.f_capillary[1] * r.f_capillary[1] +
+                                                      r.f_capillary[2] * r.f_capillary[2]));
   row.unbalanced = unbalanced_ratio(sim, recs);
   return row;
 }
@@ -335,6 +344,7 @@ inline void check(const triaxial_config& c) {
   validate::positive("E", c.E);
   validate::non_negative("mu", c.mu);
   validate::non_negative("mu_wall", c.mu_wall);
+  validate::non_negative("mu_prep", c.mu_prep);
   validate::positive("confining", c.confining);
   validate::non_negative("suction", c.suction);
   validate::in_range("strain_max", c.strain_max, 0.0, 0.9);
@@ -477,12 +487,15 @@ std::vector<triaxial_row> shear(const triaxial_config& c, const triaxial_packing
       sum.dDw += r.dDw;
       sum.M_s_sff += r.M_s_sff;
       sum.M_w_sff += r.M_w_sff;
+      sum.f_cont0 += r.f_cont0;
+      sum.f_cap0 += r.f_cap0;
+      sum.f_cap_max += r.f_cap_max;
     }
     sum.uf_mean = rows.empty() ? 0 : uf / double(rows.size());
     if (nlast > 0) {
       const double k = 1.0 / double(nlast);
       for (double* v : {&sum.q, &sum.p, &sum.p_cont, &sum.q_cont, &sum.e, &sum.S_r, &sum.Z_s, &sum.Z_w, &sum.dDs, &sum.dG,
-                        &sum.dDsG, &sum.dDw, &sum.M_s_sff, &sum.M_w_sff})
+                        &sum.dDsG, &sum.dDw, &sum.M_s_sff, &sum.M_w_sff, &sum.f_cont0, &sum.f_cap0, &sum.f_cap_max})
         *v *= k;
       sum.M = sum.p > 0 ? sum.q / sum.p : 0;
     }
