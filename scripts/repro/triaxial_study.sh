@@ -21,7 +21,7 @@
 # Runs that share a packing read it from PACKINGS (default
 # ~/.cache/pendular/triaxial-packings; triaxial --packing), so it is consolidated once.
 # Environment: N (spheres, default 4000), NICE (default 10), NO_START_AFTER (HH:MM UTC;
-# no configuration starts after it), ONLY (an extended regex: only matching names run,
+# no configuration starts after its next occurrence), ONLY (an extended regex: only matching names run,
 # e.g. two instances with ONLY='-d-' and ONLY='-l-' use both cores).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -32,6 +32,12 @@ n=${N:-4000}
 packings=${PACKINGS:-${XDG_CACHE_HOME:-$HOME/.cache}/pendular/triaxial-packings}
 mkdir -p "$out" "$packings"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
+# NO_START_AFTER is the next HH:MM UTC after the start (a study may run past midnight)
+deadline=
+if [ -n "${NO_START_AFTER:-}" ]; then
+  deadline=$(date -u -d "$NO_START_AFTER" +%s)
+  [ "$deadline" -le "$(date -u +%s)" ] && deadline=$((deadline + 86400))
+fi
 
 # one line per configuration: name confining_kPa suction_kPa limit mu_prep E_Pa seed
 # (suction 0 = dry; the limit is then irrelevant and written -)
@@ -73,7 +79,7 @@ configs() {
 configs | while read -r name conf suc lim mu E seed; do
   [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]] && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
-  if [ -n "${NO_START_AFTER:-}" ] && [[ "$(date -u +%H:%M)" > "$NO_START_AFTER" ]]; then
+  if [ -n "$deadline" ] && [ "$(date -u +%s)" -ge "$deadline" ]; then
     echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
   fi
   tmp="$out/.tmp-$name"
