@@ -1,4 +1,4 @@
-// Reduced triaxial test of seed 002 (examples/triaxial/main.cpp,
+// Reduced triaxial tests of seed 002 (examples/triaxial/main.cpp,
 // examples/triaxial/scene.hpp): 300 spheres, sigma_3 = 10 kPa,
 // sheared to 10 % axial strain, dry and at S = 100 kPa.
 // Trend asserted (seed 002 Sec. 3.3, Fig. 8a): the wet stress ratio q/p exceeds
@@ -90,4 +90,28 @@ TEST_CASE("triaxial: the capillary pull in the friction limit raises the wet con
   MESSAGE("q_cont/p_cont: default limit " << r_pull << ", contact limit " << r_contact << ", dry M " << dry.M);
   CHECK(r_pull > r_contact);
   CHECK(std::abs(r_contact - dry.M) < std::abs(r_pull - dry.M));
+}
+
+// [CriticalStateDEM] Sec. 3.1, Figs. 5a, 5c: a dense and a loose sample sheared at the same
+// confining stress reach one critical void ratio and one stress ratio ("regardless the
+// initial void ratio difference"). The two preparations differ only in the friction during
+// the dry consolidation (0: dense; 0.5: loose).
+TEST_CASE("triaxial: dense and loose samples reach one critical state") {
+  sc::triaxial_config c = small_config();
+  c.confining = 100e3;  // fewer steps to eps_1 = 0.4 than at 10 kPa (the rate scales as sqrt(sigma_3))
+  c.strain_max = 0.4;
+  sc::triaxial_summary dense, loose;
+  c.mu_prep = 0;
+  (void)sc::shear(c, sc::consolidate(c), dense, [](const sc::triaxial_row&) {});
+  c.mu_prep = 0.5;
+  (void)sc::shear(c, sc::consolidate(c), loose, [](const sc::triaxial_row&) {});
+  MESSAGE("e0 dense " << dense.e0 << ", loose " << loose.e0 << "; critical e dense " << dense.e << ", loose "
+          << loose.e << "; M dense " << dense.M << ", loose " << loose.M);
+  const double de0 = loose.e0 - dense.e0;
+  REQUIRE(de0 > 0.05);  // the preparations differ
+  // the initial difference is forgotten: one critical void ratio (within a quarter of
+  // the initial gap) and one stress ratio (a 300-sphere sample fluctuates by a few %)
+  CHECK(std::abs(dense.e - loose.e) < 0.25 * de0);
+  CHECK(std::abs(dense.M - loose.M) < 0.1);
+  CHECK(dense.e - dense.e0 > loose.e - loose.e0);  // the dense sample dilates more
 }
