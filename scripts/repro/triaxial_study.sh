@@ -10,7 +10,7 @@
 #   critical-state  the contact-only limit at the seven suctions of Table 2 and dry, a dense
 #                   (mu_prep 0) and a loose (mu_prep 0.5) packing, sigma_3 = 10, 200, 50,
 #                   20, 100 kPa (in that order)
-#   stiffness       E = 0.3 and 1 GPa, dense, sigma_3 = 10 and 200 kPa, dry and S = 100 kPa
+#   stiffness       E = 1 and 0.3 GPa, dense, sigma_3 = 10 and 200 kPa, dry and S = 100 kPa
 #                   (E = 0.1 GPa is in critical-state)
 #   seeds           seeds 3 and 4 of critical-state's dense 10 kPa packing, dry and S = 100 kPa
 # BIN: the triaxial program (default build/dev/examples/triaxial); OUT: result folder
@@ -61,7 +61,7 @@ configs() {
         done
       done ;;
     stiffness)
-      for E in 0.3 1; do
+      for E in 1 0.3; do
         for s3 in 10 200; do
           echo "E$E-s$s3-dry $s3 0 - 0 ${E}e9 2"
           echo "E$E-s$s3-S100 $s3 100 contact 0 ${E}e9 2"
