@@ -2,7 +2,7 @@
 """Tables of the triaxial critical-state study (scripts/repro/triaxial_study.sh
 critical-state) beside [CriticalStateDEM] Table 2 and Eqs. 5, 6, 8, 12-15.
 
-    scripts/repro/triaxial_critical_state_table.py [DIR]
+    scripts/repro/triaxial_critical_state_table.py [--csv FILE] [DIR]
 
 DIR (default docs/examples/data/triaxial-critical-state) holds the study's <name>.txt
 summaries, named s<sigma_3>-<d|l>-<dry|S<suction>> (d: dense, mu_prep 0; l: loose,
@@ -20,6 +20,8 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    squares through the origin; with the dry fit's M_s and with 0.73), alpha_w of Eq. 14
    (M - M_s = alpha_w Bo, through the origin), lambda_w of Eq. 15 with the dry fit's
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
+--csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
+docs/plots/triaxial_critical_state.gp.
 """
 import glob
 import math
@@ -72,7 +74,7 @@ def fit_line(xs, ys):
 
 
 def pm(v, e, f="+.3f"):
-    return f"{v:{f}}" + (f" +- {e:.3f}" if e is not None else " (one point)")
+    return f"{v:{f}}" + (f" +- {e:.3f}" if e is not None else " (no error estimate)")
 
 
 def mean_of(pair, key):
@@ -81,7 +83,11 @@ def mean_of(pair, key):
 
 
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else "docs/examples/data/triaxial-critical-state"
+    args = sys.argv[1:]
+    csv = None
+    if len(args) >= 2 and args[0] == "--csv":
+        csv, args = args[1], args[2:]
+    d = args[0] if args else "docs/examples/data/triaxial-critical-state"
     runs = [parse_all(p) for p in sorted(glob.glob(os.path.join(d, "*.txt")))]
     if not runs:
         raise SystemExit(f"no *.txt in {d}")
@@ -124,6 +130,14 @@ def main():
         m["both"] = len(pair) == 2
         avg[key] = m
     dry = {c: m for (c, S), m in avg.items() if S == 0}
+    if csv:
+        with open(csv, "w") as f:
+            f.write("suction_kPa,confining_kPa,both,p,q,p_cont,q_cont,p_cap,M,e,S_r_percent,Bo,f_cont0_N,f_cap0_N,"
+                    "p_bishop\n")
+            for (c, S), m in sorted(avg.items(), key=lambda kv: (kv[0][1], kv[0][0])):
+                f.write(f"{S:g},{c:g},{int(m['both'])},{m['p']:.6g},{m['q']:.6g},{m['p_cont']:.6g},{m['q_cont']:.6g},"
+                        f"{m['p_cap']:.6g},{m['M']:.6g},{m['e']:.6g},{m['S_r']:.6g},{m['Bo']:.6g},"
+                        f"{m['f_cont0']:.6g},{m['f_cap0']:.6g},{m['p'] + m['S_r'] / 100 * S:.6g}\n")
     wet = {k: m for k, m in avg.items() if k[1] > 0}
 
     print("### Dry (means of dense and loose)\n")
