@@ -17,7 +17,9 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    capillary forces f_cont0, f_cap0, the anisotropies.
 3. Fits: dry M_s (Eq. 5, through the origin) and Gamma_s, lambda_s (Eq. 6, xi = 1, by
    least squares); per suction M_w of Eq. 12 (q - M_s p_cont = M_w (p - p_cont), least
-   squares through the origin; with the dry fit's M_s and with 0.73), alpha_w of Eq. 14
+   squares through the origin; with the dry fit's M_s and with 0.73; and one point per
+   sigma_3 with the dry M of that sigma_3), beside 2/5 dD^w (Eq. 21) and Table 2's M_w less
+   the paper's 0.21 correction for M_s = 0.73 (Sec. 4.2); alpha_w of Eq. 14
    (M - M_s = alpha_w Bo, through the origin), lambda_w of Eq. 15 with the dry fit's
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
@@ -43,6 +45,7 @@ def parse_all(path):
     r["f_cap_max"] = num("f_cap_max =", t)
     r["Bo"] = num("(p d_mean^2) =", t)
     r["mu_prep"] = num("mu_prep", t.splitlines()[0])
+    r["S_r0"] = num("S_r0 =", t)
     m = re.match(r"s(\d+)-([dl])-", r["name"])
     if not m:
         raise SystemExit(f"{path}: name not of the form s<sigma_3>-<d|l>-...")
@@ -100,9 +103,9 @@ def main():
           f"{len(runs)} runs. Critical state = means over eps_1 in [0.27, 0.40].\n")
 
     print("### Dense and loose\n")
-    print("| sigma_3 | S | e0 dense / loose | e dense / loose | M dense / loose | S_r % dense / loose | "
+    print("| sigma_3 | S | e0 dense / loose | S_r0 % dense / loose | e dense / loose | M dense / loose | S_r % dense / loose | "
           "omega_s dense / loose | omega_w dense / loose | dD^s dense / loose |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     de, dM = [], []
     for (c, S), pr in sorted(by.items()):
         if len(pr) < 2:
@@ -110,7 +113,8 @@ def main():
         a, b = pr["d"], pr["l"]
         de.append(abs(a["e"] - b["e"]))
         dM.append(abs(a["M"] - b["M"]))
-        print(f"| {c:g} | {S:g} | {a['e0']:.3f} / {b['e0']:.3f} | {a['e']:.3f} / {b['e']:.3f} | "
+        print(f"| {c:g} | {S:g} | {a['e0']:.3f} / {b['e0']:.3f} | {a['S_r0']:.3g} / {b['S_r0']:.3g} | "
+              f"{a['e']:.3f} / {b['e']:.3f} | "
               f"{a['M']:.3f} / {b['M']:.3f} | {a['S_r']:.3g} / {b['S_r']:.3g} | {a['Z_s']:.2f} / {b['Z_s']:.2f} | "
               f"{a['Z_w']:.2f} / {b['Z_w']:.2f} | {a['dDs']:.3f} / {b['dDs']:.3f} |")
     if de:
@@ -182,9 +186,10 @@ def main():
               f"{m['dDs']:.3f} | {m['dG']:.3f} | {m['dDsG']:+.3f} | {m['Z_s']:.2f}, {m['Z_w']:.2f} |")
 
     print("\n### Per suction: fits over the confining stresses\n")
-    print("| S | sigma_3 used | M_w, M_s = dry fit | M_w, M_s = 0.73 | M_w Table 2 | alpha_w (Eq. 14) | "
+    print("| S | sigma_3 used | M_w, M_s = dry fit | M_w, M_s = 0.73 | M_w per sigma_3, M_s = its dry M | M_w Table 2 | "
+          "2/5 dD^w mean | Table 2 M_w - 0.21 | alpha_w (Eq. 14) | "
           "lambda_w (Eq. 15, dry Gamma_s, lambda_s) | lambda_w Table 2 | S_r % mean | S_r % Table 2 | p_cap mean |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for S in sorted({k[1] for k in wet}):
         ms = [wet[k] for k in sorted(wet) if k[1] == S]
         cs = [k[0] for k in sorted(wet) if k[1] == S]
@@ -202,10 +207,13 @@ def main():
             lwc = pm(lw, lws, ".3f")
         else:
             lwc = "-"
+        own = ", ".join(f"{(m['q'] - dry[c]['M'] * m['p_cont']) / m['p_cap']:+.3f}" if c in dry else "-"
+                        for c, m in zip(cs, ms))
+        dw = sum(m["Mw21"] for m in ms) / len(ms)
         sr = sum(m["S_r"] for m in ms) / len(ms)
         pc = sum(m["p_cap"] for m in ms) / len(ms)
-        print(f"| {S:g} | {', '.join(f'{c:g}' for c in cs)} | {cells[0]} | {cells[1]} | {t2[1] if t2 else '-'} | "
-              f"{pm(aw, aws)} | {lwc} | {t2[2] if t2 else '-'} | {sr:.3g} | {t2[0] if t2 else '-'} | {pc:.2f} |")
+        print(f"| {S:g} | {', '.join(f'{c:g}' for c in cs)} | {cells[0]} | {cells[1]} | {own} | {t2[1] if t2 else '-'} | "
+              f"{dw:.3f} | {f'{t2[1] - 0.21:.2f}' if t2 else '-'} | {pm(aw, aws)} | {lwc} | {t2[2] if t2 else '-'} | {sr:.3g} | {t2[0] if t2 else '-'} | {pc:.2f} |")
 
 
 if __name__ == "__main__":

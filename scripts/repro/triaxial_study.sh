@@ -9,9 +9,11 @@
 #                   (one packing per sigma_3, mu_prep 0.1)
 #   critical-state  the contact-only limit at the seven suctions of Table 2 and dry, a dense
 #                   (mu_prep 0) and a loose (mu_prep 0.5) packing, sigma_3 = 10, 200, 50,
-#                   20, 100 kPa (in that order)
-#   stiffness       E = 1 and 0.3 GPa, dense, sigma_3 = 10 and 200 kPa, dry and S = 100 kPa
-#                   (E = 0.1 GPa is in critical-state)
+#                   20, 100 kPa (in that order; at 200 kPa E = 0.1 GPa is too soft: see
+#                   stiffness)
+#   stiffness       E = 1 GPa, dense, sigma_3 = 200 and 10 kPa, dry and S = 100 kPa (E = 0.1
+#                   GPa is in critical-state); the other six suctions at 200 kPa and
+#                   E = 1 GPa; E = 10 GPa dry at 200 kPa
 #   seeds           seeds 3 and 4 of critical-state's dense 10 kPa packing, dry and S = 100 kPa
 # BIN: the triaxial program (default build/dev/examples/triaxial); OUT: result folder
 # (default docs/examples/data/triaxial-STUDY). Each configuration writes OUT/<name>.txt
@@ -61,12 +63,12 @@ configs() {
         done
       done ;;
     stiffness)
-      for E in 1 0.3; do
-        for s3 in 10 200; do
-          echo "E$E-s$s3-dry $s3 0 - 0 ${E}e9 2"
-          echo "E$E-s$s3-S100 $s3 100 contact 0 ${E}e9 2"
-        done
-      done ;;
+      for s3 in 200 10; do
+        echo "E1-s$s3-dry $s3 0 - 0 1e9 2"
+        echo "E1-s$s3-S100 $s3 100 contact 0 1e9 2"
+      done
+      for S in 20 50 200 300 700 5000; do echo "E1-s200-S$S 200 $S contact 0 1e9 2"; done
+      echo "E10-s200-dry 200 0 - 0 1e10 2" ;;
     seeds)
       for seed in 3 4; do
         echo "seed$seed-s10-dry 10 0 - 0 1e8 $seed"
