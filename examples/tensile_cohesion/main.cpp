@@ -12,8 +12,10 @@
 //                    [--vratio V/(d/2)^3] [--size-ratio dmax/dmin] [--phi phi_grow]
 //                    [--mu mu_contact] [--vpull m/s] [--vshear m/s] [--seed k]
 //                    [--dt-net f] [--relax s] [--grow-pressure Pa] [--max-strain g] [--plateau-from g]
-//                    [--no-dry] [--out DIR]
+//                    [--gravity m/s^2] [--no-dry] [--out DIR]
 //
+// --gravity g: gravity g along -z during the consolidation and shear of the shear route
+// (default 0: none); the tension route is always without gravity.
 // --dt-net f: dt <= f * simulation::network_time_step() of the prepared sample (default
 // 0.7; 0: only the pair rule dt = 0.3 * critical step of the lightest pair).
 //
@@ -136,9 +138,11 @@ int main(int argc, char** argv) {
       else if (a == "--grow-pressure") c.grow_pressure = x();
       else if (a == "--max-strain") sc.max_strain = x();
       else if (a == "--plateau-from") sc.plateau_from = x();
+      else if (a == "--gravity") sc.gravity = x();
       else if (a == "--out") out = v;
       else { std::fprintf(stderr, "tensile_cohesion: unknown option %s\n", argv[i - 1]); return 64; }
     }
+    tensile_scene::check_shear_config(sc);
   } catch (const invalid_parameter& e) {
     std::fprintf(stderr, "tensile_cohesion: %s\n", e.what());
     return 64;
@@ -153,6 +157,9 @@ int main(int argc, char** argv) {
     std::printf("tensile_cohesion: gamma = %g N/m, theta = %g, V_b/(d/2)^3 = %g, d in [%g, %g] mm, mode %s\n",
                 c.gamma, c.theta, c.v_ratio, 2e3 * c.d_mean / (1 + c.size_ratio),
                 2e3 * c.d_mean * c.size_ratio / (1 + c.size_ratio), mode.c_str());
+    if (sc.gravity > 0)
+      std::printf("tensile_cohesion: gravity %g m/s^2 along -z on the shear route (consolidation and shear)%s\n",
+                  sc.gravity, do_t ? "; the tension route runs without it" : "");
     std::ofstream s(out + "/tensile_summary.csv");
     s << "quantity,value\n";
     std::vector<std::string> plots;
@@ -209,7 +216,7 @@ int main(int argc, char** argv) {
       sh << "wet,sigma_n_target_Pa,strain,tau_Pa,sigma_n_Pa,H_m\n";
       std::ofstream yp(out + "/yield_points.csv");
       yp << "wet,sigma_n_target_Pa,sigma_n_Pa,tau_yield_Pa,tau_sd_Pa,tau_peak_Pa,phi,z,gap_fraction,sigma_th_Pa,"
-            "sigma_th_s1_Pa,inertial_number,sigma_n_peak_Pa,strain_peak\n";
+            "sigma_th_s1_Pa,inertial_number,sigma_n_peak_Pa,strain_peak,kappa_N_per_m,s,mean_d_m,gravity_m_s2,weight_Pa\n";
       std::vector<double> wsn, wtau, dsn, dtau, wpeak, dpeak, wsnp, dsnp;
       double sth = 0, sth1 = 0;
       for (int wet = 1; wet >= (dry ? 0 : 1); --wet) {
@@ -219,6 +226,9 @@ int main(int argc, char** argv) {
           auto scc = sc;
           scc.sigma_n = sn;
           const auto r = tensile_scene::run_shear(cw, pk, scc);
+          if (r.weight > 0)
+            std::printf("shear %s: weight of the sample %.4g Pa (sigma_n below: mid-height, top plate + half of it)\n",
+                        wet ? "wet" : "dry", r.weight);
           std::printf("shear %s sigma_n = %.4g Pa: tau_yield = %.4g +- %.2g Pa, tau_peak = %.4g Pa at sigma_n = %.4g Pa "
                       "(strain %.3g), phi = %.4f, z = %.3f, I = %.2g, %.1f s\n",
                       wet ? "wet" : "dry", r.sigma_n, r.tau_yield, r.tau_sd, r.tau_peak, r.sigma_n_peak, r.strain_peak,
@@ -230,7 +240,8 @@ int main(int argc, char** argv) {
           yp << wet << ',' << sn << ',' << r.sigma_n << ',' << r.tau_yield << ',' << r.tau_sd << ',' << r.tau_peak
              << ',' << r.sample.phi << ',' << r.sample.z << ',' << r.sample.gap_fraction << ','
              << r.sample.sigma_th << ',' << r.sample.sigma_th_s1 << ',' << r.inertial_number << ','
-             << r.sigma_n_peak << ',' << r.strain_peak << '\n';
+             << r.sigma_n_peak << ',' << r.strain_peak << ',' << r.sample.kappa << ',' << r.sample.s << ','
+             << r.sample.mean_d << ',' << scc.gravity << ',' << r.weight << '\n';
           (wet ? wsn : dsn).push_back(r.sigma_n);
           (wet ? wtau : dtau).push_back(r.tau_yield);
           (wet ? wpeak : dpeak).push_back(r.tau_peak);
@@ -248,7 +259,7 @@ int main(int argc, char** argv) {
         std::printf("cohesion: c = %.4g Pa, c_th (Eq. 8, mu of the fit, mean sigma_th) = %.4g Pa (s = 1: %.4g Pa); "
                     "c / c_th = %.3f (s = 1: %.3f)\n",
                     yw.c, cth, cth1, yw.c / cth, yw.c / cth1);
-        s << "shear_n," << n_shear << "\nmu_wet," << yw.mu << "\nc_Pa," << yw.c << "\nc_th_Pa," << cth
+        s << "shear_n," << n_shear << "\ngravity_m_s2," << sc.gravity << "\nmu_wet," << yw.mu << "\nc_Pa," << yw.c << "\nc_th_Pa," << cth
           << "\nc_th_s1_Pa," << cth1 << "\nratio_c_c_th," << yw.c / cth << "\nratio_c_c_th_s1," << yw.c / cth1
           << "\nsigma_th_shear_mean_Pa," << sth << '\n';
         // the peak yield line: (sigma_n at the peak, tau_peak), the seed's c (see the docs page)

@@ -177,6 +177,9 @@ using lsd = force::linear_spring_dashpot<double>;
 using dry_grow_model = model<lsd, no_friction, no_capillary, no_viscous, no_gravity>;
 using wet_model = model<lsd, friction<double>, capillary<force::soulie<double>>, no_viscous, no_gravity>;
 using dry_model = model<lsd, friction<double>, no_capillary, no_viscous, no_gravity>;
+// the shear route under gravity (shear_config::gravity > 0)
+using wet_model_g = model<lsd, friction<double>, capillary<force::soulie<double>>, no_viscous, gravity<double>>;
+using dry_model_g = model<lsd, friction<double>, no_capillary, no_viscous, gravity<double>>;
 
 // Step 1: a dense periodic packing of the final radii; returns positions (3 per sphere).
 inline std::vector<double> grow_packing(const tensile_config& c, const std::vector<double>& R, double& L,
@@ -351,6 +354,7 @@ struct sample {
   std::vector<std::uint32_t> top, bot;
   std::vector<char> glued, in_slab;
   double A = 0, zb0 = 0, zt0 = 0, slab_lo = 0, slab_hi = 0, Vslab = 0;
+  double g = 0;           // gravity along -z [m/s^2]: the plates' own weight is taken out of force()
   double next_check = 0;  // simulation time of the next time-step re-check
   // The network estimate of the stable step (simulation::network_time_step) changes as
   // contacts open and close: every cfg.network_check_time, re-estimate it, record it,
@@ -366,11 +370,15 @@ struct sample {
     res.dt_over_net_max = std::max(res.dt_over_net_max, dt_before / est);
     if (sim.dt() != dt_before) ++res.dt_lowered;
   }
-  double force(const std::vector<std::uint32_t>& g, int d) const {
+  // the force the sample exerts on a glued group (its own weight removed)
+  double force(const std::vector<std::uint32_t>& grp, int d) const {
     const auto& p = sim.spheres();
     const auto& f = d == 0 ? p.fx : (d == 1 ? p.fy : p.fz);
     double s = 0;
-    for (auto i : g) s += f[i];
+    if (d == 2 && g > 0)
+      for (auto i : grp) s += f[i] + p.m[i] * g;
+    else
+      for (auto i : grp) s += f[i];
     return s;
   }
   void set_plate(const std::vector<std::uint32_t>& g, double vx, double vz) {
@@ -412,10 +420,14 @@ struct sample {
 
 // Steps 2-3: glue, wet (or dry) preparation, servo relaxation of the top plate to the
 // compressive stress sigma_n (0: free-standing), packing measures; then fn(sample).
+// g > 0: gravity g along -z on every sphere from the preparation of the bonds on
+// (consolidation and loading); the growth of step 1 is always without gravity.
 template <class Fn>
-void with_sample(const tensile_config& c, const packing& pk, double sigma_n, tensile_result& res, Fn&& fn) {
+void with_sample(const tensile_config& c, const packing& pk, double sigma_n, tensile_result& res, Fn&& fn,
+                 double g = 0) {
   check_config(c);
   validate::non_negative("sigma_n", sigma_n);
+  validate::non_negative("gravity", g);
   const std::size_t N = c.n;
   if (pk.D.size() != N) throw invalid_parameter("packing size", double(pk.D.size()), "equal to n");
   res.n = N;
@@ -433,6 +445,7 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
   auto stage = [&](auto& sim) {
     using Sim = std::remove_reference_t<decltype(sim)>;
     sample<Sim> S{sim, c, res, {}, {}, std::vector<char>(N, 0), std::vector<char>(N, 0)};
+    S.g = g;
     auto& p = sim.spheres();
     const double zb_cut = c.glue * dmax, zt_cut = L - c.glue * dmax;
     for (std::size_t i = 0; i < N; ++i) {
@@ -539,12 +552,25 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
   // uses to choose the step: prepare with a quarter of the pair rule (a sample stiffer than
   // 16 times the pair would still throw, naming the estimate).
   const double dt_prepare = c.dt_network_fraction > 0 ? 0.25 * pk.dt : pk.dt;
-  if (wet) {
-    wet_model m(contact_law(c), friction<double>(c.mu),
-                capillary<force::soulie<double>>(force::soulie<double>(c.gamma, c.theta), Vb,
-                                                 bond_creation::at_preparation, reformation::reversible));
+  const auto cap = [&] {
+    return capillary<force::soulie<double>>(force::soulie<double>(c.gamma, c.theta), Vb,
+                                            bond_creation::at_preparation, reformation::reversible);
+  };
+  // g = 0 keeps the gravity-free model types: the same arithmetic as before gravity existed
+  if (wet && g > 0) {
+    wet_model_g m(contact_law(c), friction<double>(c.mu), cap(), gravity<double>(0, 0, -g));
+    simulation<wet_model_g> sim(m, b, dt_prepare, skin);
+    for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho, 10 * Vb);
+    stage(sim);
+  } else if (wet) {
+    wet_model m(contact_law(c), friction<double>(c.mu), cap());
     simulation<wet_model> sim(m, b, dt_prepare, skin);
     for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho, 10 * Vb);
+    stage(sim);
+  } else if (g > 0) {
+    dry_model_g m(contact_law(c), friction<double>(c.mu), gravity<double>(0, 0, -g));
+    simulation<dry_model_g> sim(m, b, dt_prepare, skin);
+    for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho);
     stage(sim);
   } else {
     dry_model m(contact_law(c), friction<double>(c.mu));
@@ -647,11 +673,24 @@ struct shear_config {
   std::size_t servo_every = 10;  // steps between updates of the normal-stress servo
   double servo_time = 5e-4;      // its relaxation time [s] (gain = 1 / (servo_time kn L / d))
   double servo_integral_time = 5e-3;  // integral time of the PI servo [s] (holds sigma_n while the sample dilates)
+  double gravity = 0;  // [m/s^2] along -z during consolidation and shear, [0, 1000] (0: none)
 };
+
+// Refuses a shear configuration outside its ranges, naming the parameter.
+inline void check_shear_config(const shear_config& sc) {
+  validate::positive("sigma_n", sc.sigma_n);
+  validate::positive("v_shear", sc.v_shear);
+  validate::in_range("plateau_from", sc.plateau_from, 0.0, sc.max_strain);
+  if (!(sc.gravity >= 0 && sc.gravity <= 1000))
+    throw invalid_parameter("gravity", sc.gravity, "[0, 1000] m/s^2 (acceleration along -z; 0: none)");
+}
 
 struct shear_point {
   double strain = 0, tau = 0, sigma_n = 0, H = 0;  // tau, sigma_n from the plates [Pa], compression +
 };
+// Under gravity the normal stress grows with depth: sigma_n here is the mean of the top
+// and bottom plates' normal stresses, the stress at mid-height (where the top plate's
+// stress plus half the weight per unit area of the spheres between the plates acts).
 
 struct shear_result {
   tensile_result sample;     // packing measures after consolidation at sigma_n
@@ -660,15 +699,14 @@ struct shear_result {
   double sigma_n_peak = 0, strain_peak = 0;        // normal stress and strain at the peak of tau: the
                                                    // servo lags the dilation there (sigma_n overshoots)
   double inertial_number = 0;
+  double weight = 0;         // weight of the spheres between the plates per unit area [Pa] (0 without gravity)
   std::vector<shear_point> curve;
 };
 
 // Consolidates the sample under sigma_n (servo top plate), then shears it at constant
 // sigma_n: top plate along +x, bottom fixed, the interior on the affine profile.
 inline shear_result run_shear(const tensile_config& c, const packing& pk, const shear_config& sc) {
-  validate::positive("sigma_n", sc.sigma_n);
-  validate::positive("v_shear", sc.v_shear);
-  validate::in_range("plateau_from", sc.plateau_from, 0.0, sc.max_strain);
+  check_shear_config(sc);
   const auto t0 = std::chrono::steady_clock::now();
   shear_result out;
   detail::with_sample(c, pk, sc.sigma_n, out.sample, [&](auto& S) {
@@ -678,6 +716,8 @@ inline shear_result run_shear(const tensile_config& c, const packing& pk, const 
     const double H0 = out.sample.H0;
     const double gdot = sc.v_shear / H0;
     out.inertial_number = gdot * c.d_mean / std::sqrt(sc.sigma_n / c.rho);
+    for (std::size_t i = 0; i < N; ++i)
+      if (!S.glued[i]) out.weight += p.m[i] * sc.gravity / S.A;
     for (std::size_t i = 0; i < N; ++i)
       if (!S.glued[i]) {
         p.vx[i] = sc.v_shear * std::clamp((p.z[i] - S.zb0) / H0, 0.0, 1.0);
@@ -721,7 +761,7 @@ inline shear_result run_shear(const tensile_config& c, const packing& pk, const 
       ev.done = true;
       c.progress(ev);
     }
-  });
+  }, sc.gravity);
   double st = 0, st2 = 0, sn = 0;
   std::size_t n = 0;
   for (const auto& q : out.curve) {

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Coulomb cohesion study ([CoulombCohesion], docs/reproduction.md rows C4-C15): the
+# paper's route, direct shear at three normal stresses under gravity, c from the
+# yield line, at several size ratios and seeds; a water-content sweep (bridge volume)
+# at size ratio 2; one run changing only gravity (off) for the gap-bridge fraction.
+#
+#   scripts/repro/cohesion_study.sh [BIN [OUT]]
+#
+# BIN: the tensile_cohesion program (default build/dev/examples/tensile_cohesion);
+# OUT: result folder (default docs/examples/data/cohesion-study). Each configuration
+# writes OUT/<name>.txt (the program's output), OUT/<name>.yield.csv (yield points),
+# OUT/<name>.summary.csv and OUT/<name>.cmd (command, commit, wall and CPU seconds),
+# each moved into place only when the run has finished; a configuration whose .txt
+# exists is skipped, so the study resumes where it stopped. One run at a time.
+# Environment: N (spheres sheared, default 1000), NICE (default 10), NO_START_AFTER
+# (HH:MM UTC; no configuration starts after it), ONLY (a regular expression: run only
+# the configurations whose name matches).
+# Table: /usr/bin/python3 scripts/repro/cohesion_table.py OUT
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+bin=${1:-$here/build/dev/examples/tensile_cohesion}
+out=${2:-$here/docs/examples/data/cohesion-study}
+n=${N:-1000}
+mkdir -p "$out"
+commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
+
+# name size_ratio seed V_b/(<d>/2)^3 gravity_m_s2 dry(yes: the dry shears too)
+# Soulie's fit (R2/R1 <= 4, V/R2^3 <= 1e-2 for the pair of the two smallest spheres)
+# bounds the grid: V_b = 5e-4 (<d>/2)^3 at every size ratio (V/R2^3 = 7.8e-3 for the
+# smallest pair at size ratio 4); size ratio 10 is outside the fit (see the docs page).
+# Ordered so that a study stopped early has every kind of configuration for seed 1.
+configs="
+r2-s1        2  1 5e-4   9.81 yes
+r2-s1-g0     2  1 5e-4   0    no
+r1-s1        1  1 5e-4   9.81 no
+r4-s1        4  1 5e-4   9.81 no
+v1e-4-s1     2  1 1e-4   9.81 no
+v2.5e-3-s1   2  1 2.5e-3 9.81 no
+r2-s2        2  2 5e-4   9.81 yes
+r1-s2        1  2 5e-4   9.81 no
+r4-s2        4  2 5e-4   9.81 no
+r2-s3        2  3 5e-4   9.81 yes
+r1-s3        1  3 5e-4   9.81 no
+r4-s3        4  3 5e-4   9.81 no
+v1e-4-s2     2  2 1e-4   9.81 no
+v2.5e-3-s2   2  2 2.5e-3 9.81 no
+v1e-4-s3     2  3 1e-4   9.81 no
+v2.5e-3-s3   2  3 2.5e-3 9.81 no
+r2-s2-g0     2  2 5e-4   0    no
+r2-s3-g0     2  3 5e-4   0    no
+"
+echo "$configs" | while read -r name ratio seed vr g dry; do
+  [ -z "$name" ] && continue
+  if [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]]; then continue; fi
+  [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
+  if [ -n "${NO_START_AFTER:-}" ] && [[ "$(date -u +%H:%M)" > "$NO_START_AFTER" ]]; then
+    echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
+  fi
+  tmp="$out/.tmp-$name"
+  rm -rf "$tmp"; mkdir -p "$tmp"
+  args=(--mode shear --n-shear "$n" --size-ratio "$ratio" --seed "$seed" --vratio "$vr" --gravity "$g"
+        --sigma-n 200,400,800)
+  [ "$dry" = yes ] || args+=(--no-dry)
+  cmd="tensile_cohesion ${args[*]} --out DIR"
+  echo "run $name: $cmd"
+  /usr/bin/time -f "%e %U" -o "$tmp/time" nice -n "${NICE:-10}" "$bin" "${args[@]}" --out "$tmp" \
+    > "$tmp/stdout" 2> "$tmp/stderr"
+  read -r wall cpu < "$tmp/time"
+  printf 'command: %s\ncommit: %s (plus the working tree at the time)\ndate: %s\nwall_s: %s\ncpu_s: %s\n' \
+    "$cmd" "$commit" "$(date -u +%FT%TZ)" "$wall" "$cpu" > "$tmp/cmd"
+  mv "$tmp/yield_points.csv" "$out/$name.yield.csv"
+  mv "$tmp/tensile_summary.csv" "$out/$name.summary.csv"
+  mv "$tmp/cmd" "$out/$name.cmd"
+  mv "$tmp/stdout" "$out/$name.txt"
+  rm -rf "$tmp"
+  echo "done $name: ${wall} s wall, ${cpu} s CPU"
+done
