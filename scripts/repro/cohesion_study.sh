@@ -12,7 +12,7 @@
 # OUT/<name>.summary.csv and OUT/<name>.cmd (command, commit, wall and CPU seconds),
 # each moved into place only when the run has finished; a configuration whose .txt
 # exists is skipped, so the study resumes where it stopped. One run at a time.
-# Environment: N (spheres sheared, default 1000), NICE (default 10), NO_START_AFTER
+# Environment: N (spheres sheared, default 2000), NICE (default 10), NO_START_AFTER
 # (HH:MM UTC; no configuration starts after it), ONLY (a regular expression: run only
 # the configurations whose name matches).
 # Table: /usr/bin/python3 scripts/repro/cohesion_table.py OUT
@@ -20,7 +20,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 bin=${1:-$here/build/dev/examples/tensile_cohesion}
 out=${2:-$here/docs/examples/data/cohesion-study}
-n=${N:-1000}
+n=${N:-2000}
 mkdir -p "$out"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
 
@@ -48,6 +48,16 @@ v1e-4-s3     2  3 1e-4   9.81 no
 v2.5e-3-s3   2  3 2.5e-3 9.81 no
 r2-s2-g0     2  2 5e-4   0    no
 r2-s3-g0     2  3 5e-4   0    no
+r1-s4        1  4 5e-4   9.81 no
+r2-s4        2  4 5e-4   9.81 no
+r4-s4        4  4 5e-4   9.81 no
+r1-s5        1  5 5e-4   9.81 no
+r2-s5        2  5 5e-4   9.81 no
+r4-s5        4  5 5e-4   9.81 no
+v1e-4-s4     2  4 1e-4   9.81 no
+v2.5e-3-s4   2  4 2.5e-3 9.81 no
+v1e-4-s5     2  5 1e-4   9.81 no
+v2.5e-3-s5   2  5 2.5e-3 9.81 no
 "
 echo "$configs" | while read -r name ratio seed vr g dry; do
   [ -z "$name" ] && continue
