@@ -13,7 +13,8 @@
 # each moved into place only when the run has finished; a configuration whose .txt
 # exists is skipped, so the study resumes where it stopped. One run at a time.
 # Environment: N (spheres sheared, default 2000), NICE (default 10), NO_START_AFTER
-# (HH:MM UTC; no configuration starts after it), ONLY (a regular expression: run only
+# (HH:MM UTC, its next occurrence from the start of the script, past midnight too;
+# no configuration starts after it), ONLY (a regular expression: run only
 # the configurations whose name matches).
 # Table: /usr/bin/python3 scripts/repro/cohesion_table.py OUT
 set -euo pipefail
@@ -23,6 +24,11 @@ out=${2:-$here/docs/examples/data/cohesion-study}
 n=${N:-2000}
 mkdir -p "$out"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
+stop_at=
+if [ -n "${NO_START_AFTER:-}" ]; then
+  stop_at=$(date -u -d "today $NO_START_AFTER" +%s)
+  [ "$stop_at" -lt "$(date -u +%s)" ] && stop_at=$((stop_at + 86400))
+fi
 
 # name size_ratio seed V_b/(<d>/2)^3 gravity_m_s2 dry(yes: the dry shears too)
 # Soulie's fit (R2/R1 <= 4, V/R2^3 <= 1e-2 for the pair of the two smallest spheres)
@@ -63,7 +69,7 @@ echo "$configs" | while read -r name ratio seed vr g dry; do
   [ -z "$name" ] && continue
   if [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]]; then continue; fi
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
-  if [ -n "${NO_START_AFTER:-}" ] && [[ "$(date -u +%H:%M)" > "$NO_START_AFTER" ]]; then
+  if [ -n "$stop_at" ] && [ "$(date -u +%s)" -gt "$stop_at" ]; then
     echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
   fi
   tmp="$out/.tmp-$name"
