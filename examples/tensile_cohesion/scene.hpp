@@ -687,6 +687,7 @@ inline void check_shear_config(const shear_config& sc) {
 
 struct shear_point {
   double strain = 0, tau = 0, sigma_n = 0, H = 0;  // tau, sigma_n from the plates [Pa], compression +
+  double sigma_top = 0, sigma_bottom = 0;           // normal stress on each plate [Pa], compression +
 };
 // Under gravity the normal stress grows with depth: sigma_n here is the mean of the top
 // and bottom plates' normal stresses, the stress at mid-height (where the top plate's
@@ -742,7 +743,10 @@ inline shear_result run_shear(const tensile_config& c, const packing& pk, const 
       shear_point q;
       q.strain = strain;
       q.tau = 0.5 * (-S.force(S.top, 0) + S.force(S.bot, 0)) / S.A;
-      q.sigma_n = 0.5 * (S.force(S.top, 2) - S.force(S.bot, 2)) / S.A;
+      const double ft = S.force(S.top, 2), fb = S.force(S.bot, 2);
+      q.sigma_n = 0.5 * (ft - fb) / S.A;
+      q.sigma_top = ft / S.A;
+      q.sigma_bottom = -fb / S.A;
       q.H = S.mean(S.top, 2) - S.mean(S.bot, 2);
       out.curve.push_back(q);
       if (c.progress) {

@@ -20,6 +20,8 @@
 //   * a dry packing carries no tension: sigma_t(dry) < 5 % of sigma_t(wet);
 //   * the split by bond kind adds up and contact bonds carry more tension than gap
 //     bridges (seed 000's microstructure point);
+//   * gravity on the shear route: the plates' normal stresses differ by the weight of
+//     the spheres between them (from their masses), and a bad gravity is refused;
 //   * the shear route, seed 000's definition of c (docs/examples/tensile-cohesion.md):
 //     the intercept of the peak yield line through (sigma_n at the peak, tau_peak) at
 //     200, 400, 800 Pa lies within the seed's "fairly good agreement" of
@@ -145,4 +147,34 @@ TEST_CASE("tensile_cohesion: shear route, peak Coulomb cohesion against c_th (se
   const double lo = 8.0 / 15.0 - 2 * sd, hi = 15.0 / 8.0 + 2 * sd;
   CHECK(ratio > lo);
   CHECK(ratio < hi);
+}
+
+// Gravity on the shear route (--gravity): every interior sphere's weight reaches the
+// plates through the contact network, so in equilibrium the bottom plate carries the
+// top plate's normal stress plus the weight per unit area of the spheres between them,
+// sum(m_i) g / A, computed here from the masses, not from the plate forces. The shear
+// is slow (inertial number ~ 4e-3), so the balance holds to the small inertia of the
+// shearing sample; 5 % of the weight is allowed, averaged over the recorded points.
+TEST_CASE("tensile_cohesion: shear under gravity, the plates differ by the sample's weight") {
+  auto c = small();
+  const auto pk = packing1();
+  tensile_scene::shear_config sc;
+  sc.sigma_n = 200;
+  sc.max_strain = 0.02;
+  sc.plateau_from = 0.01;
+  sc.gravity = 9.81;
+  const auto r = tensile_scene::run_shear(c, pk, sc);
+  double diff = 0;
+  for (const auto& q : r.curve) diff += (q.sigma_bottom - q.sigma_top) / double(r.curve.size());
+  // the weight from the masses of the spheres that are not glued (independent of the forces)
+  REQUIRE(r.weight > 0);
+  MESSAGE("weight per area " << r.weight << " Pa, bottom - top plate " << diff << " Pa, tau_peak " << r.tau_peak
+                             << " Pa, gap fraction " << r.sample.gap_fraction);
+  CHECK(diff == pendular_test::approx(r.weight).epsilon(0.05));
+
+  auto bad = sc;
+  bad.gravity = -1;
+  CHECK_THROWS_AS(tensile_scene::run_shear(c, pk, bad), invalid_parameter);
+  bad.gravity = 2000;
+  CHECK_THROWS_AS(tensile_scene::check_shear_config(bad), invalid_parameter);
 }
