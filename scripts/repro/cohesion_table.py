@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Table of the Coulomb cohesion study ([CoulombCohesion]; scripts/repro/cohesion_study.sh).
 
-    /usr/bin/python3 scripts/repro/cohesion_table.py [DIR]
+    /usr/bin/python3 scripts/repro/cohesion_table.py [DIR] [--dat PREFIX]
 
-DIR: the study's folder (default docs/examples/data/cohesion-study). Reads every
+DIR: the study's folder (default docs/examples/data/cohesion-study). --dat PREFIX also
+writes PREFIX_ratio.dat (c/c_th against size ratio, gravity on, V_b = 5e-4) and
+PREFIX_water.dat (one line per gravity-on shear run at size ratio 2) for
+docs/plots/cohesion_study.gp. Reads every
 finished configuration (<name>.txt with its .summary.csv, .yield.csv, .cmd) and prints,
 per group of configurations that differ only by the seed (mode, size ratio, bridge
 volume, gravity), the mean and the sample standard deviation over the seeds of:
@@ -69,7 +72,13 @@ def fmt(m, sd, digits=3):
 
 
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else 'docs/examples/data/cohesion-study'
+    args = sys.argv[1:]
+    dat = None
+    if '--dat' in args:
+        i = args.index('--dat')
+        dat = args[i + 1]
+        del args[i:i + 2]
+    d = args[0] if args else 'docs/examples/data/cohesion-study'
     runs = []
     for fn in sorted(os.listdir(d)):
         if not fn.endswith('.txt') or fn.startswith('table'):
@@ -115,6 +124,27 @@ def main():
                  fmt(*mean_sd(W('phi'))[:2], 4), fmt(*mean_sd(W('kappa_N_per_m'))[:2], 4),
                  fmt(*mean_sd([r['cpu'] for r in g])[:2]), fmt(*mean_sd([r['wall'] for r in g])[:2])]
         print('| ' + ' | '.join(cells) + ' |')
+
+    if dat:
+        with open(dat + '_ratio.dat', 'w') as f:
+            f.write('# size_ratio s c/c_th_peak(s) sd c/c_th_peak(s=1) sd seeds  (gravity on, V_b/(<d>/2)^3 = 5e-4)\n')
+            for k in shear_keys:
+                if k[2] != 5e-4 or k[3] == 0:
+                    continue
+                g = groups[k]
+                a = mean_sd([r['sum']['ratio_c_peak_c_th_peak_mu'] for r in g])
+                b = mean_sd([r['sum']['ratio_c_peak_c_th_peak_mu_s1'] for r in g])
+                sv = mean_sd([r['yield'][0]['s'] for r in g])[0]
+                f.write(f'{k[1]:g} {sv:.4f} {a[0]:.4f} {a[1] if a[2] > 1 else 0:.4f} {b[0]:.4f} '
+                        f'{b[1] if b[2] > 1 else 0:.4f} {a[2]}\n')
+        with open(dat + '_water.dat', 'w') as f:
+            f.write('# vratio seed z gap_fraction c_peak_Pa c_th_peak_Pa(s) mu_peak kappa_N_per_m  (size ratio 2, gravity on)\n')
+            for r in sorted(runs, key=lambda r: (r['vratio'], r['seed'])):
+                if r['mode'] != 'shear' or r['ratio'] != 2 or r['g'] == 0:
+                    continue
+                W = lambda key: mean_sd([y[key] for y in r['yield'] if y['wet'] == 1])[0]
+                f.write(f"{r['vratio']:g} {r['seed']} {W('z'):.4f} {W('gap_fraction'):.4f} {r['sum']['c_peak_Pa']:.3f} "
+                        f"{r['sum']['c_th_peak_Pa']:.3f} {r['sum']['mu_wet_peak']:.4f} {W('kappa_N_per_m'):.5f}\n")
 
     dry = [r for r in runs if r['mode'] == 'shear' and r['dry']]
     if dry:
