@@ -58,6 +58,9 @@ v1e-4-s2     shear   2      2      1e-4   9.81   no
 v2.5e-3-s2   shear   2      2      2.5e-3 9.81   no
 v1e-4-s3     shear   2      3      1e-4   9.81   no
 v2.5e-3-s3   shear   2      3      2.5e-3 9.81   no
+v1e-5-s1     shear   2      1      1e-5   9.81   no
+v1e-5-s2     shear   2      2      1e-5   9.81   no
+v1e-5-s3     shear   2      3      1e-5   9.81   no
 r2-s2-g0     shear   2      2      5e-4   0      no
 r2-s3-g0     shear   2      3      5e-4   0      no
 r1-s4        shear   1      4      5e-4   9.81   no
