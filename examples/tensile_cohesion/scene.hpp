@@ -41,6 +41,10 @@
 // Shear route: run_shear consolidates at sigma_n and shears at constant sigma_n (PI
 //   servo); the peak point is (sigma_n measured at the peak, tau_peak) because the servo
 //   lags the dilation there; fit_yield_line gives mu and the intercept c.
+//   shear_config::gravity > 0 (seed 000: "in the presence of gravity") puts gravity
+//   along -z on every sphere from the bond attribution on (consolidation and shear; the
+//   growth of step 1 stays without it); the plates' own weight is taken out of their
+//   forces, and sigma_n is the mean of the two plates (the stress at mid-height).
 // Validity: quasi-static pulling (v_pull H / (d sqrt(kn/m)) << 1, reported as the
 //   inertial ratio), pendular bridges (Soulie's fit: V/R^3 <~ 1e-2), theta <~ 50 deg.
 // Sign: the library's force convention (force/conventions.hpp); stresses here are
