@@ -73,6 +73,8 @@ v1e-4-s4     shear   2      4      1e-4   9.81   no
 v2.5e-3-s4   shear   2      4      2.5e-3 9.81   no
 v1e-4-s5     shear   2      5      1e-4   9.81   no
 v2.5e-3-s5   shear   2      5      2.5e-3 9.81   no
+v1e-5-s4     shear   2      4      1e-5   9.81   no
+v1e-5-s5     shear   2      5      1e-5   9.81   no
 "
 echo "$configs" | while read -r name mode ratio seed vr g dry; do
   [ -z "$name" ] && continue
