@@ -1,0 +1,5 @@
+command: tensile_cohesion --mode shear --n-shear 2000 --size-ratio 2 --seed 5 --vratio 1e-4 --gravity 9.81 --sigma-n 200,400,800 --no-dry --out DIR
+commit: cb781c5 (plus the working tree at the time)
+date: 2026-12-18T00:17:01Z
+wall_s: 135.19
+cpu_s: 90.40
