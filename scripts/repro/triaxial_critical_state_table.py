@@ -2,7 +2,8 @@
 """Tables of the triaxial critical-state study (scripts/repro/triaxial_study.sh
 critical-state) beside [CriticalStateDEM] Table 2 and Eqs. 5, 6, 8, 12-15.
 
-    scripts/repro/triaxial_critical_state_table.py [--csv FILE] [DIR]
+    scripts/repro/triaxial_critical_state_table.py [--csv FILE] [--stiffness DIR2]
+        [--stiff-at 200] [DIR]
 
 DIR (default docs/examples/data/triaxial-critical-state) holds the study's <name>.txt
 summaries, named s<sigma_3>-<d|l>-<dry|S<suction>> (d: dense, mu_prep 0; l: loose,
@@ -22,6 +23,9 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    the paper's 0.21 correction for M_s = 0.73 (Sec. 4.2); alpha_w of Eq. 14
    (M - M_s = alpha_w Bo, through the origin), lambda_w of Eq. 15 with the dry fit's
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
+0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
+   the dense packing's critical state at each E. --stiff-at: at these sigma_3 (kPa) the
+   tables below use the E = 1 GPa runs of DIR2 (dense only) instead of DIR's.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -46,10 +50,15 @@ def parse_all(path):
     r["Bo"] = num("(p d_mean^2) =", t)
     r["mu_prep"] = num("mu_prep", t.splitlines()[0])
     r["S_r0"] = num("S_r0 =", t)
+    r["dt"] = num("dt =", t.splitlines()[0])
     m = re.match(r"s(\d+)-([dl])-", r["name"])
-    if not m:
-        raise SystemExit(f"{path}: name not of the form s<sigma_3>-<d|l>-...")
-    r["prep"] = m.group(2)
+    ms = re.match(r"E([0-9.]+)-s(\d+)-", r["name"])
+    if not m and not ms:
+        raise SystemExit(f"{path}: name not of the form s<sigma_3>-<d|l>-... or E<GPa>-s<sigma_3>-...")
+    r["prep"] = m.group(2) if m else "d"  # the stiffness study shears the dense packing
+    cmd = path[:-4] + ".cmd"
+    e = re.search(r"--E ([-+0-9.eE]+)", open(cmd).read()) if os.path.exists(cmd) else None
+    r["E"] = float(e.group(1)) if e else 1e8
     return r
 
 
@@ -85,15 +94,52 @@ def mean_of(pair, key):
     return sum(vals) / len(vals)
 
 
+def stiffness_table(soft_runs, stiff_runs):
+    """The same dense packing's critical state at each E (GPa), per sigma_3 and suction."""
+    rows = {}
+    for r in soft_runs + stiff_runs:
+        if r["prep"] == "d":
+            rows.setdefault((r["conf"], r["S"]), {})[r["E"]] = r
+    rows = {k: v for k, v in rows.items() if len(v) > 1}
+    if not rows:
+        return
+    print("### Stiffness (dense packing; E in GPa)\n")
+    print("| sigma_3 | S | E | e0 | e | M | q_cont/p_cont | S_r % | omega_s | dD^s | dG^sf | 2/5 dD^w | dt (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for (c, S), v in sorted(rows.items()):
+        for E, r in sorted(v.items()):
+            print(f"| {c:g} | {S:g} | {E / 1e9:g} | {r['e0']:.3f} | {r['e']:.3f} | {r['M']:.3f} | "
+                  f"{r['q_cont'] / r['p_cont']:.3f} | {r['S_r']:.3g} | {r['Z_s']:.2f} | {r['dDs']:.3f} | "
+                  f"{r['dG']:.3f} | {r['Mw21']:.3f} | {r['dt']:.3g} |")
+    print()
+
+
 def main():
     args = sys.argv[1:]
     csv = None
-    if len(args) >= 2 and args[0] == "--csv":
-        csv, args = args[1], args[2:]
+    stiff_dir = "docs/examples/data/triaxial-stiffness"
+    stiff_at = set()
+    while len(args) >= 2 and args[0] in ("--csv", "--stiffness", "--stiff-at"):
+        if args[0] == "--csv":
+            csv = args[1]
+        elif args[0] == "--stiffness":
+            stiff_dir = args[1]
+        else:
+            stiff_at = {float(v) for v in args[1].split(",")}
+        args = args[2:]
     d = args[0] if args else "docs/examples/data/triaxial-critical-state"
     runs = [parse_all(p) for p in sorted(glob.glob(os.path.join(d, "*.txt")))]
     if not runs:
         raise SystemExit(f"no *.txt in {d}")
+    stiff = [parse_all(p) for p in sorted(glob.glob(os.path.join(stiff_dir, "*.txt")))]
+    stiffness_table(runs, stiff)
+    if stiff_at:
+        # at these sigma_3 the analysis takes the E = 1 GPa runs of the stiffness study
+        # (dense only) in place of the E = 0.1 GPa ones
+        runs = [r for r in runs if r["conf"] not in stiff_at] + \
+               [r for r in stiff if r["conf"] in stiff_at and r["E"] == 1e9]
+        print(f"sigma_3 = {', '.join(f'{c:g}' for c in sorted(stiff_at))} kPa: the E = 1 GPa runs of "
+              f"{stiff_dir} (dense) in place of the E = 0.1 GPa ones.\n")
     by = {}
     for r in runs:
         by.setdefault((r["conf"], r["S"]), {})[r["prep"]] = r
