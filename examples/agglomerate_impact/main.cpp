@@ -5,6 +5,7 @@
 //   agglomerate_impact [--n 2000] [--bonds both|reversible|irreversible] [--gamma 4.64]
 //                      [--eta 0.1] [--v0 4] [--seed 1] [--t-after 0.012] [--out DIR]
 //                      [--dt-network 0.7] [--dt-safety 0.45] [--dt-check 1e-4]
+//                      [--size-distribution number|volume]
 //   agglomerate_impact --sweep [--n 400] [--out DIR]
 //
 // Writes into DIR (default agglomerate_impact_out): series_<bonds>.csv (time series),
@@ -29,7 +30,7 @@ void usage() {
   std::fprintf(stderr,
                "usage: agglomerate_impact [--n N] [--bonds both|reversible|irreversible] [--gamma N/m]\n"
                "         [--eta Pa.s] [--v0 m/s] [--seed S] [--t-after s] [--out DIR] [--sweep]\n"
-               "         [--dt-network F] [--dt-safety F] [--dt-check s]\n");
+               "         [--dt-network F] [--dt-safety F] [--dt-check s] [--size-distribution number|volume]\n");
 }
 
 // Progress on stderr: the compaction as the scene reports it, the impact at most
@@ -143,7 +144,7 @@ void plot(const std::string& script, const std::string& dir) {
 
 int main(int argc, char** argv) try {
   impact::params p;
-  std::string out = "agglomerate_impact_out", bonds = "both";
+  std::string out = "agglomerate_impact_out", bonds = "both", sizes = "number";
   bool sweep = false, n_given = false;
   // option values are parsed strictly (pendular/core/text.hpp): a value that is not a
   // finite number (an integer for --n, --seed) is a usage error naming the option
@@ -169,6 +170,7 @@ int main(int argc, char** argv) try {
       else if (k == "--dt-network") p.dt_network = num();
       else if (k == "--dt-safety") p.dt_safety = num();
       else if (k == "--dt-check") p.dt_check_interval = num();
+      else if (k == "--size-distribution") sizes = val();
       else if (k == "--out") out = val();
       else if (k == "--sweep") sweep = true;
       else {
@@ -179,6 +181,10 @@ int main(int argc, char** argv) try {
     }
     if (bonds != "both" && bonds != "reversible" && bonds != "irreversible")
       throw pendular::invalid_parameter("--bonds", "'" + bonds + "'", "both, reversible or irreversible");
+    if (sizes != "number" && sizes != "volume")
+      throw pendular::invalid_parameter("--size-distribution", "'" + sizes + "'",
+                                        "number (diameters uniform by number) or volume (uniform by volume)");
+    p.sizes = sizes == "number" ? impact::size_distribution::number : impact::size_distribution::volume;
   } catch (const pendular::invalid_parameter& e) {
     std::fprintf(stderr, "agglomerate_impact: %s\n", e.what());
     usage();
@@ -188,8 +194,8 @@ int main(int argc, char** argv) try {
   std::filesystem::create_directories(out);
   const auto t0 = std::chrono::steady_clock::now();
   auto secs = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  std::printf("agglomerate impact (seed 001): preparing %zu spheres, d in [%.3g, %.3g] mm\n", p.n, p.d_min * 1e3,
-              p.ratio * p.d_min * 1e3);
+  std::printf("agglomerate impact (seed 001): preparing %zu spheres, d in [%.3g, %.3g] mm, uniform by %s (<d> = %.3g mm)\n",
+              p.n, p.d_min * 1e3, p.ratio * p.d_min * 1e3, sizes.c_str(), impact::distribution_mean_diameter(p) * 1e3);
   const impact::packing pk = impact::make_agglomerate(p, print_progress);
   std::printf("packing: D0 = %.3f mm, solid fraction %.3f (core %.3f), <d> = %.3f mm (%.1f s)\n", pk.D0 * 1e3,
               pk.phi, pk.phi_core, pk.mean_d * 1e3, secs());

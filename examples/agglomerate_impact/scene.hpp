@@ -2,7 +2,9 @@
 // (Sections 2-3, Table 1, Eqs. 2-17), shared by examples/agglomerate_impact/main.cpp and
 // tests/scenes/agglomerate_impact.cpp.
 //
-// Preparation (make_agglomerate): N spheres, diameters uniform in [d_min, ratio d_min],
+// Preparation (make_agglomerate): N spheres, diameters in [d_min, ratio d_min] drawn
+// uniform by number (<d> = d_min (1 + ratio) / 2) or uniform by volume (the solid volume
+// per unit diameter is constant, p(d) ~ d^-3 by number, <d> = 2 ratio d_min / (1 + ratio)),
 // placed at random without overlap in a sphere at solid fraction 0.2, then compacted
 // by a central body force (a = accel toward the centre, plus a velocity drag) in a dry
 // frictionless DEM run until they are at rest: a random dense spherical packing made
@@ -59,10 +61,13 @@ using dry_model = dem::model<lsd>;
 using wet_model = dem::model<lsd, dem::friction<>, dem::capillary<force::richefeu<>>,
                              dem::viscous<force::lubrication<>>, dem::gravity<>>;
 
+enum class size_distribution : unsigned char { number, volume };
+
 struct params {
   // packing
   std::size_t n = 2000;
   double d_min = 600e-6, ratio = 2.0, rho = 2600.0;
+  size_distribution sizes = size_distribution::number;  // diameters uniform by number or by volume
   unsigned seed = 1;
   // contact (seed 001 Table 1)
   double kn = 1e6, kt = 8e5, gamma_n = 0.5, gamma_t = 0.5, mu = 0.5;
@@ -144,7 +149,13 @@ struct result {
   std::vector<std::array<double, 8>> final_state;  // x, y, z, R, vx, vy, vz, 1 if in the deposit
 };
 
+// The mean of the number distribution over [d_min, ratio d_min] (uniform by number). It
+// also sets the bridge volume, so V_b does not change with the size distribution.
 inline double mean_diameter(const params& p) { return p.d_min * (1 + p.ratio) / 2; }
+// The mean diameter (by number) of the chosen size distribution.
+inline double distribution_mean_diameter(const params& p) {
+  return p.sizes == size_distribution::number ? mean_diameter(p) : 2 * p.ratio * p.d_min / (1 + p.ratio);
+}
 inline double bridge_volume(const params& p) {
   const double d = mean_diameter(p);
   return p.V_fraction * math::pi<double> / 6 * d * d * d;
@@ -156,8 +167,11 @@ inline packing make_agglomerate(const params& p, const progress_fn& progress = {
   packing pk;
   pk.R.resize(p.n);
   double Vs = 0, dsum = 0;
+  // uniform by volume: the CDF of p(d) ~ d^-3 is (d_min^-2 - d^-2) / (d_min^-2 - d_max^-2)
+  const double a2 = 1 / (p.d_min * p.d_min), b2 = 1 / (p.ratio * p.d_min * p.ratio * p.d_min);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
   for (auto& r : pk.R) {
-    const double d = ud(rng);
+    const double d = p.sizes == size_distribution::number ? ud(rng) : 1 / std::sqrt(a2 - u01(rng) * (a2 - b2));
     r = d / 2;
     dsum += d;
     Vs += math::pi<double> / 6 * d * d * d;

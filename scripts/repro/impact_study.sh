@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Resumable sample-size and size-distribution study of [AgglomerateImpact]
+# (docs/reproduction.md, docs/examples/agglomerate-impact.md).
+#
+#   scripts/repro/impact_study.sh [BIN [OUT]]
+#
+# Every configuration is the default point of agglomerate_impact (gamma 4.64 N/m,
+# eta 0.1 Pa s, v0 4 m/s, both bond types) and changes one thing only: the number of
+# spheres N, the size distribution (diameters uniform by number or by volume) or the
+# packing's seed. In order (cheap first, so an interrupted study still has a series):
+#   n1000 n2000 n4000                      by number, seed 1
+#   v2000                                  by volume, seed 1
+#   n2000-s2 v2000-s2 n2000-s3 v2000-s3    seeds 2 and 3: the scatter of one packing
+#   n8000 v8000                            by number and by volume
+#   n4000-s2 n16000                        if time allows
+# BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
+# (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
+# (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
+# OUT/<name>-series-{reversible,irreversible}.csv.gz (the time series) and OUT/<name>.cmd
+# (command, commit, wall and CPU seconds), each moved into place only when the run has
+# finished; a configuration whose .txt exists is skipped, so the study resumes where it
+# stopped. Environment: NICE (default 10), NO_START_AFTER (HH:MM UTC; no configuration
+# starts after its next occurrence), ONLY (an extended regex: only matching names run).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+bin=${1:-$here/build/dev/examples/agglomerate_impact}
+out=${2:-$here/docs/examples/data/impact-study}
+mkdir -p "$out"
+commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
+# NO_START_AFTER is the next HH:MM UTC after the start (a study may run past midnight)
+deadline=
+if [ -n "${NO_START_AFTER:-}" ]; then
+  deadline=$(date -u -d "$NO_START_AFTER" +%s)
+  [ "$deadline" -le "$(date -u +%s)" ] && deadline=$((deadline + 86400))
+fi
+
+# one line per configuration: name spheres distribution seed
+configs() {
+  echo "n1000 1000 number 1"
+  echo "n2000 2000 number 1"
+  echo "n4000 4000 number 1"
+  echo "v2000 2000 volume 1"
+  for s in 2 3; do
+    echo "n2000-s$s 2000 number $s"
+    echo "v2000-s$s 2000 volume $s"
+  done
+  echo "n8000 8000 number 1"
+  echo "v8000 8000 volume 1"
+  echo "n4000-s2 4000 number 2"
+  echo "n16000 16000 number 1"
+}
+
+configs | while read -r name n dist seed; do
+  [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]] && continue
+  [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
+  if [ -n "$deadline" ] && [ "$(date -u +%s)" -ge "$deadline" ]; then
+    echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
+  fi
+  tmp="$out/.tmp-$name"
+  rm -rf "$tmp"; mkdir -p "$tmp"
+  args=(--n "$n" --size-distribution "$dist" --seed "$seed")
+  cmd="agglomerate_impact ${args[*]} --out DIR"
+  echo "run $name: $cmd ($(date -u +%H:%M))"
+  /usr/bin/time -f "%e %U" -o "$tmp/time" nice -n "${NICE:-10}" "$bin" "${args[@]}" --out "$tmp/run" \
+    > "$tmp/stdout" 2> "$tmp/stderr"
+  read -r wall cpu < "$tmp/time"
+  printf 'command: %s\ncommit: %s (plus the working tree at the time)\ndate: %s\nwall_s: %s\ncpu_s: %s\n' \
+    "$cmd" "$commit" "$(date -u +%FT%TZ)" "$wall" "$cpu" > "$tmp/cmd"
+  for b in reversible irreversible; do gzip -9n < "$tmp/run/series_$b.csv" > "$tmp/series-$b.csv.gz"; done
+  for b in reversible irreversible; do mv "$tmp/series-$b.csv.gz" "$out/$name-series-$b.csv.gz"; done
+  mv "$tmp/run/summary.csv" "$out/$name.csv"
+  mv "$tmp/cmd" "$out/$name.cmd"
+  mv "$tmp/stdout" "$out/$name.txt"
+  rm -rf "$tmp"
+  echo "done $name: ${wall} s wall, ${cpu} s CPU"
+done
