@@ -161,18 +161,27 @@ inline double bridge_volume(const params& p) {
   return p.V_fraction * math::pi<double> / 6 * d * d * d;
 }
 
+// p.n diameters in [d_min, ratio d_min] from rng, uniform by number or by volume
+// (p.sizes), in the order drawn.
+inline std::vector<double> draw_diameters(const params& p, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> ud(p.d_min, p.ratio * p.d_min), u01(0.0, 1.0);
+  // uniform by volume: the CDF of p(d) ~ d^-3 is (d_min^-2 - d^-2) / (d_min^-2 - d_max^-2)
+  const double a2 = 1 / (p.d_min * p.d_min), b2 = 1 / (p.ratio * p.d_min * p.ratio * p.d_min);
+  std::vector<double> d(p.n);
+  for (auto& di : d) di = p.sizes == size_distribution::number ? ud(rng) : 1 / std::sqrt(a2 - u01(rng) * (a2 - b2));
+  return d;
+}
+
 inline packing make_agglomerate(const params& p, const progress_fn& progress = {}) {
   std::mt19937_64 rng(p.seed);
-  std::uniform_real_distribution<double> ud(p.d_min, p.ratio * p.d_min), u(-1.0, 1.0);
+  const std::vector<double> diameters = draw_diameters(p, rng);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
   packing pk;
   pk.R.resize(p.n);
   double Vs = 0, dsum = 0;
-  // uniform by volume: the CDF of p(d) ~ d^-3 is (d_min^-2 - d^-2) / (d_min^-2 - d_max^-2)
-  const double a2 = 1 / (p.d_min * p.d_min), b2 = 1 / (p.ratio * p.d_min * p.ratio * p.d_min);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (auto& r : pk.R) {
-    const double d = p.sizes == size_distribution::number ? ud(rng) : 1 / std::sqrt(a2 - u01(rng) * (a2 - b2));
-    r = d / 2;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double d = diameters[i];
+    pk.R[i] = d / 2;
     dsum += d;
     Vs += math::pi<double> / 6 * d * d * d;
   }

@@ -12,7 +12,9 @@
 
 #include "../approx.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "agglomerate_impact/scene.hpp"  // examples/agglomerate_impact/scene.hpp
 
@@ -136,4 +138,39 @@ TEST_CASE("agglomerate impact: irreversible bonds only break (bond bookkeeping)"
   CHECK(r.irr.Z_lost > 0.0);
   // with reformation, bonds broken and re-formed: Z0 - Z_lost < Z
   CHECK(r.rev.Z > r.rev.Z0 - r.rev.Z_lost);
+}
+
+TEST_CASE("agglomerate impact: diameters uniform by number or by volume (--size-distribution)") {
+  // Exact moments on [a, b] = [d_min, 2 d_min]. Uniform by number: <d> = (a + b) / 2.
+  // Uniform by volume (p(d) ~ d^-3): <d> = 2ab / (a + b) by number, the volume-weighted
+  // mean sum d^4 / sum d^3 = (a + b) / 2, and half the solid volume below (a + b) / 2.
+  // 20,000 draws: the standard error of <d> is below 1.3 um for both.
+  impact::params p;
+  p.n = 20000;
+  const double a = p.d_min, b = p.ratio * p.d_min;
+  for (auto sizes : {impact::size_distribution::number, impact::size_distribution::volume}) {
+    p.sizes = sizes;
+    std::mt19937_64 rng(p.seed);
+    const auto d = impact::draw_diameters(p, rng);
+    REQUIRE(d.size() == p.n);
+    double s1 = 0, s3 = 0, s4 = 0, s3_low = 0, lo = b, hi = a;
+    for (double x : d) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+      s1 += x;
+      s3 += x * x * x;
+      s4 += x * x * x * x;
+      if (x < (a + b) / 2) s3_low += x * x * x;
+    }
+    CHECK(lo >= a);
+    CHECK(hi <= b);
+    const double mean = s1 / double(p.n);
+    const double expected = sizes == impact::size_distribution::number ? (a + b) / 2 : 2 * a * b / (a + b);
+    CHECK(std::abs(mean - expected) < 5e-6);
+    CHECK(impact::distribution_mean_diameter(p) == pendular_test::approx(expected));
+    if (sizes == impact::size_distribution::volume) {
+      CHECK(s4 / s3 == pendular_test::approx((a + b) / 2).epsilon(0.005));
+      CHECK(s3_low / s3 == pendular_test::approx(0.5).epsilon(0.02));
+    }
+  }
 }

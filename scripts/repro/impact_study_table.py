@@ -1,0 +1,140 @@
+#!/usr/bin/python3
+"""Tables of the [AgglomerateImpact] size and size-distribution study
+(scripts/repro/impact_study.sh) beside the paper's Eqs. 15-17.
+
+    scripts/repro/impact_study_table.py [DIR]
+
+DIR (default docs/examples/data/impact-study) holds the study's <name>.csv (the
+program's summary.csv, one row per bond type) and <name>.cmd (wall and CPU seconds);
+the Markdown tables go to stdout. Names: n<N> (diameters uniform by number) or v<N>
+(uniform by volume), -s<seed> for seeds other than 1.
+
+Per run and bond type: <d> (number mean), D_0, I_c (Eq. 14, the run's own v_i, D_0,
+<d>), sigma_p/sigma_c beside Eq. 15, D_stop/D_0 (deposit height; centroid height in
+brackets) beside Eq. 16, Delta E/E and (Delta E/E)/(v_i/v_p) beside Eq. 17, all at the
+run's own I_c with the paper's coefficients (the program's master_* columns), Z, Z_lost.
+Then, for the runs by number of seed 1: the change of each ratio to the paper from one
+N to the next; the scatter over seeds at one N; the change from number to volume at the
+same N and seed; and a fit q(N) = q_inf + A N^(-1/3) (surface-to-volume scaling of a
+sphere of N grains) evaluated at the paper's 31,470 spheres and at N -> infinity.
+"""
+import csv
+import glob
+import math
+import os
+import re
+import sys
+
+N_PAPER = 31470
+
+
+def load(d):
+    runs = []
+    for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
+        name = os.path.basename(path)[:-4]
+        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?", name)
+        if not m:
+            continue
+        cmd = open(path[:-4] + ".cmd").read()
+        wall = float(re.search(r"wall_s: ([0-9.]+)", cmd).group(1))
+        cpu = float(re.search(r"cpu_s: ([0-9.]+)", cmd).group(1))
+        for row in csv.DictReader(open(path)):
+            r = {k: (v if k == "bonds" else float(v)) for k, v in row.items()}
+            r.update(name=name, dist="number" if m.group(1) == "n" else "volume", N=int(m.group(2)),
+                     seed=int(m.group(3) or 1), wall=wall, cpu=cpu)
+            r["s_rel"] = r["sigma_p_over_sigma_c"] / r["master_sigma"]
+            r["D_diff"] = r["D_stop_over_D0"] - r["master_D"]
+            r["E_rel"] = r["dE_norm"] / r["master_E"]
+            runs.append(r)
+    return runs
+
+
+def fmt(x, p=3):
+    return f"{x:.{p}f}"
+
+
+def mean_sd(xs):
+    m = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return m, sd
+
+
+def fit_inv_cbrt(points):
+    """Least squares q = q_inf + A N^(-1/3) over (N, q); returns q_inf, A."""
+    xs = [n ** (-1 / 3) for n, _ in points]
+    ys = [q for _, q in points]
+    k = len(xs)
+    mx, my = sum(xs) / k, sum(ys) / k
+    sxx = sum((x - mx) ** 2 for x in xs)
+    A = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+    return my - A * mx, A
+
+
+QUANT = [("s_rel", "(sigma_p/sigma_c) / Eq. 15"), ("D_diff", "D_stop/D_0 - Eq. 16"),
+         ("E_rel", "(Delta E/E)/(v_i/v_p) / Eq. 17"), ("Z", "Z"), ("Z_lost", "Z_lost")]
+
+
+def main():
+    d = sys.argv[1] if len(sys.argv) > 1 else "docs/examples/data/impact-study"
+    runs = load(d)
+    if not runs:
+        raise SystemExit(f"impact_study_table.py: no study results in {d}")
+    runs.sort(key=lambda r: (r["bonds"] != "reversible", r["dist"], r["N"], r["seed"]))
+    print("### Runs\n")
+    print("| bonds | sizes | N | seed | <d> um | D_0 mm | I_c | sigma_p/sigma_c | Eq. 15 | ratio "
+          "| D_stop/D_0 (centroid) | Eq. 16 | Delta E/E | (Delta E/E)/(v_i/v_p) | Eq. 17 | ratio "
+          "| Z | Z_lost | at rest | wall s | CPU s |")
+    print("|" + "---|" * 21)
+    for r in runs:
+        print(f"| {r['bonds']} | {r['dist']} | {r['N']} | {r['seed']} | {r['mean_d'] * 1e6:.0f} | "
+              f"{r['D0'] * 1e3:.2f} | {r['I_c']:.4f} | {fmt(r['sigma_p_over_sigma_c'])} | {fmt(r['master_sigma'])} | "
+              f"{fmt(r['s_rel'])} | {fmt(r['D_stop_over_D0'])} ({fmt(r['D_stop_centroid_over_D0'])}) | "
+              f"{fmt(r['master_D'])} | {fmt(r['dE_over_E'])} | {r['dE_norm']:.4f} | {r['master_E']:.4f} | "
+              f"{r['E_rel']:.2f} | {r['Z']:.2f} | {r['Z_lost']:.2f} | {'yes' if r['at_rest'] else 'no'} | "
+              f"{r['wall']:.0f} | {r['cpu']:.0f} |")
+    print("\nwall and CPU seconds: the whole program (packing and both bond types), one core, "
+          "nice 10, shared machine.")
+    for bonds in ("reversible", "irreversible"):
+        rb = [r for r in runs if r["bonds"] == bonds]
+        series = sorted((r for r in rb if r["dist"] == "number" and r["seed"] == 1), key=lambda r: r["N"])
+        print(f"\n### {bonds}: size series (by number, seed 1)\n")
+        print("| quantity | " + " | ".join(f"N = {r['N']}" for r in series) + " | changes from one N to the next |"
+              + (f" fit at N = {N_PAPER} | fit N -> inf |" if len(series) >= 3 else ""))
+        print("|---|" + "---|" * (len(series) + 1) + ("---|---|" if len(series) >= 3 else ""))
+        for key, label in QUANT:
+            vals = [r[key] for r in series]
+            ch = ", ".join(f"{b - a:+.3f}" for a, b in zip(vals, vals[1:]))
+            line = f"| {label} | " + " | ".join(fmt(v) for v in vals) + f" | {ch} |"
+            if len(series) >= 3:
+                qi, A = fit_inv_cbrt([(r["N"], r[key]) for r in series])
+                line += f" {fmt(qi + A * N_PAPER ** (-1 / 3))} | {fmt(qi)} |"
+            print(line)
+        print(f"\n### {bonds}: scatter over seeds (same N and sizes)\n")
+        print("| sizes | N | seeds | " + " | ".join(label + " (mean +- sd)" for _, label in QUANT) + " |")
+        print("|---|---|---|" + "---|" * len(QUANT))
+        groups = {}
+        for r in rb:
+            groups.setdefault((r["dist"], r["N"]), []).append(r)
+        for (dist, N), g in sorted(groups.items()):
+            if len(g) < 2:
+                continue
+            cells = []
+            for key, _ in QUANT:
+                m, sd = mean_sd([r[key] for r in g])
+                cells.append(f"{fmt(m)} +- {fmt(sd)}")
+            print(f"| {dist} | {N} | {len(g)} | " + " | ".join(cells) + " |")
+        print(f"\n### {bonds}: by volume minus by number (same N and seed)\n")
+        print("| N | seed | <d> um (number -> volume) | I_c | " + " | ".join(label for _, label in QUANT) + " |")
+        print("|---|---|---|---|" + "---|" * len(QUANT))
+        byk = {(r["dist"], r["N"], r["seed"]): r for r in rb}
+        for (dist, N, seed), v in sorted(byk.items()):
+            n = byk.get(("number", N, seed))
+            if dist != "volume" or n is None:
+                continue
+            print(f"| {N} | {seed} | {n['mean_d'] * 1e6:.0f} -> {v['mean_d'] * 1e6:.0f} | "
+                  f"{n['I_c']:.4f} -> {v['I_c']:.4f} | "
+                  + " | ".join(f"{v[key] - n[key]:+.3f}" for key, _ in QUANT) + " |")
+
+
+if __name__ == "__main__":
+    main()
