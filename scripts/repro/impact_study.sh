@@ -8,11 +8,12 @@
 # eta 0.1 Pa s, v0 4 m/s, both bond types) and changes one thing only: the number of
 # spheres N, the size distribution (diameters uniform by number or by volume) or the
 # packing's seed. In order (cheap first, so an interrupted study still has a series):
-#   n1000 n2000 n4000                      by number, seed 1
-#   v2000                                  by volume, seed 1
-#   n2000-s2 v2000-s2 n2000-s3 v2000-s3    seeds 2 and 3: the scatter of one packing
-#   n8000 v8000                            by number and by volume
-#   n4000-s2 n16000                        if time allows
+#   n1000 n2000 n4000      by number, seed 1
+#   v2000                  by volume, seed 1
+#   n2000-s2 v2000-s2      seed 2: the scatter between packings
+#   n8000 v8000            the largest size, by number and by volume
+#   n2000-s3 v2000-s3      seed 3
+#   v4000 n4000-s2
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -40,14 +41,14 @@ configs() {
   echo "n2000 2000 number 1"
   echo "n4000 4000 number 1"
   echo "v2000 2000 volume 1"
-  for s in 2 3; do
-    echo "n2000-s$s 2000 number $s"
-    echo "v2000-s$s 2000 volume $s"
-  done
+  echo "n2000-s2 2000 number 2"
+  echo "v2000-s2 2000 volume 2"
   echo "n8000 8000 number 1"
   echo "v8000 8000 volume 1"
+  echo "n2000-s3 2000 number 3"
+  echo "v2000-s3 2000 volume 3"
+  echo "v4000 4000 volume 1"
   echo "n4000-s2 4000 number 2"
-  echo "n16000 16000 number 1"
 }
 
 configs | while read -r name n dist seed; do
