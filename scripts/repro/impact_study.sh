@@ -12,8 +12,9 @@
 #   v2000                  by volume, seed 1
 #   n2000-s2 v2000-s2      seed 2: the scatter between packings
 #   n8000 v8000            the largest size, by number and by volume
+#   n4000-s2               seed 2 at 4,000
 #   n2000-s3 v2000-s3      seed 3
-#   v4000 n4000-s2
+#   v4000
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -45,10 +46,10 @@ configs() {
   echo "v2000-s2 2000 volume 2"
   echo "n8000 8000 number 1"
   echo "v8000 8000 volume 1"
+  echo "n4000-s2 4000 number 2"
   echo "n2000-s3 2000 number 3"
   echo "v2000-s3 2000 volume 3"
   echo "v4000 4000 volume 1"
-  echo "n4000-s2 4000 number 2"
 }
 
 configs | while read -r name n dist seed; do
