@@ -2,7 +2,7 @@
 """Tables of the [AgglomerateImpact] size and size-distribution study
 (scripts/repro/impact_study.sh) beside the paper's Eqs. 15-17.
 
-    scripts/repro/impact_study_table.py [DIR]
+    scripts/repro/impact_study_table.py [--csv FILE] [DIR]
 
 DIR (default docs/examples/data/impact-study) holds the study's <name>.csv (the
 program's summary.csv, one row per bond type) and <name>.cmd (wall and CPU seconds);
@@ -17,6 +17,8 @@ Then, for the runs by number of seed 1: the change of each ratio to the paper fr
 N to the next; the scatter over seeds at one N; the change from number to volume at the
 same N and seed; and a fit q(N) = q_inf + A N^(-1/3) (surface-to-volume scaling of a
 sphere of N grains) evaluated at the paper's 31,470 spheres and at N -> infinity.
+--csv FILE also writes the per-run values (one row per run and bond type) for
+docs/plots/impact_study.gp.
 """
 import csv
 import glob
@@ -74,12 +76,28 @@ QUANT = [("s_rel", "(sigma_p/sigma_c) / Eq. 15"), ("D_diff", "D_stop/D_0 - Eq. 1
          ("E_rel", "(Delta E/E)/(v_i/v_p) / Eq. 17"), ("Z", "Z"), ("Z_lost", "Z_lost")]
 
 
+CSV_COLS = ["name", "bonds", "dist", "N", "seed", "mean_d", "D0", "I_c", "sigma_p_over_sigma_c", "master_sigma",
+            "s_rel", "D_stop_over_D0", "D_stop_centroid_over_D0", "master_D", "D_diff", "dE_over_E", "dE_norm",
+            "master_E", "E_rel", "Z", "Z_lost", "at_rest", "wall", "cpu"]
+
+
 def main():
-    d = sys.argv[1] if len(sys.argv) > 1 else "docs/examples/data/impact-study"
+    args = sys.argv[1:]
+    csv_out = None
+    if len(args) >= 2 and args[0] == "--csv":
+        csv_out = args[1]
+        args = args[2:]
+    d = args[0] if args else "docs/examples/data/impact-study"
     runs = load(d)
     if not runs:
         raise SystemExit(f"impact_study_table.py: no study results in {d}")
     runs.sort(key=lambda r: (r["bonds"] != "reversible", r["dist"], r["N"], r["seed"]))
+    if csv_out:
+        with open(csv_out, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(CSV_COLS)
+            for r in runs:
+                w.writerow([r[c] if isinstance(r[c], str) else f"{r[c]:.6g}" for c in CSV_COLS])
     print("### Runs\n")
     print("| bonds | sizes | N | seed | <d> um | D_0 mm | I_c | sigma_p/sigma_c | Eq. 15 | ratio "
           "| D_stop/D_0 (centroid) | Eq. 16 | Delta E/E | (Delta E/E)/(v_i/v_p) | Eq. 17 | ratio "
