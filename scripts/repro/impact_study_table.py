@@ -76,7 +76,7 @@ QUANT = [("s_rel", "(sigma_p/sigma_c) / Eq. 15"), ("D_diff", "D_stop/D_0 - Eq. 1
          ("E_rel", "(Delta E/E)/(v_i/v_p) / Eq. 17"), ("Z", "Z"), ("Z_lost", "Z_lost")]
 
 
-CSV_COLS = ["name", "bonds", "dist", "N", "seed", "mean_d", "D0", "I_c", "sigma_p_over_sigma_c", "master_sigma",
+CSV_COLS = ["name", "bonds", "dist", "N", "seed", "mean_d", "D0", "phi", "I_c", "t_peak", "sigma_run_max_over_sigma_c", "sigma_p_over_sigma_c", "master_sigma",
             "s_rel", "D_stop_over_D0", "D_stop_centroid_over_D0", "master_D", "D_diff", "dE_over_E", "dE_norm",
             "master_E", "E_rel", "Z", "Z_lost", "at_rest", "wall", "cpu"]
 
@@ -99,18 +99,20 @@ def main():
             for r in runs:
                 w.writerow([r[c] if isinstance(r[c], str) else f"{r[c]:.6g}" for c in CSV_COLS])
     print("### Runs\n")
-    print("| bonds | sizes | N | seed | <d> um | D_0 mm | I_c | sigma_p/sigma_c | Eq. 15 | ratio "
+    print("| bonds | sizes | N | seed | <d> um | D_0 mm | phi | I_c | sigma_p/sigma_c (peak stage ms) | largest 0.2 ms mean | Eq. 15 | ratio "
           "| D_stop/D_0 (centroid) | Eq. 16 | Delta E/E | (Delta E/E)/(v_i/v_p) | Eq. 17 | ratio "
           "| Z | Z_lost | at rest | wall s | CPU s |")
-    print("|" + "---|" * 21)
+    print("|" + "---|" * 23)
     for r in runs:
         print(f"| {r['bonds']} | {r['dist']} | {r['N']} | {r['seed']} | {r['mean_d'] * 1e6:.0f} | "
-              f"{r['D0'] * 1e3:.2f} | {r['I_c']:.4f} | {fmt(r['sigma_p_over_sigma_c'])} | {fmt(r['master_sigma'])} | "
+              f"{r['D0'] * 1e3:.2f} | {r['phi']:.3f} | {r['I_c']:.4f} | {fmt(r['sigma_p_over_sigma_c'])} ({r['t_peak'] * 1e3:.2f}) | "
+              f"{fmt(r['sigma_run_max_over_sigma_c'])} | {fmt(r['master_sigma'])} | "
               f"{fmt(r['s_rel'])} | {fmt(r['D_stop_over_D0'])} ({fmt(r['D_stop_centroid_over_D0'])}) | "
               f"{fmt(r['master_D'])} | {fmt(r['dE_over_E'])} | {r['dE_norm']:.4f} | {r['master_E']:.4f} | "
               f"{r['E_rel']:.2f} | {r['Z']:.2f} | {r['Z_lost']:.2f} | {'yes' if r['at_rest'] else 'no'} | "
               f"{r['wall']:.0f} | {r['cpu']:.0f} |")
-    print("\nwall and CPU seconds: the whole program (packing and both bond types), one core, "
+    print("\nphi: solid fraction in the sphere of the bounding diameter D_0 (sets V_agg of Eq. 11). "
+          "wall and CPU seconds: the whole program (packing and both bond types), one core, "
           "nice 10, shared machine.")
     for bonds in ("reversible", "irreversible"):
         rb = [r for r in runs if r["bonds"] == bonds]
