@@ -14,7 +14,7 @@
 #   n8000 v8000            the largest size, by number and by volume
 #   n4000-s2               seed 2 at 4,000
 #   n2000-s3 v2000-s3      seed 3
-#   v4000
+#   v4000 n4000-s3 v4000-s2
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -50,6 +50,8 @@ configs() {
   echo "n2000-s3 2000 number 3"
   echo "v2000-s3 2000 volume 3"
   echo "v4000 4000 volume 1"
+  echo "n4000-s3 4000 number 3"
+  echo "v4000-s2 4000 volume 2"
 }
 
 configs | while read -r name n dist seed; do
