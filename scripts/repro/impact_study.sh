@@ -7,14 +7,16 @@
 # Every configuration is the default point of agglomerate_impact (gamma 4.64 N/m,
 # eta 0.1 Pa s, v0 4 m/s, both bond types) and changes one thing only: the number of
 # spheres N, the size distribution (diameters uniform by number or by volume) or the
-# packing's seed. In order (cheap first, so an interrupted study still has a series):
+# packing's seed; n4000-ic changes v0 with N so that I_c (Eq. 14) stays that of n2000. In order (cheap first, so an interrupted study still has a series):
 #   n1000 n2000 n4000      by number, seed 1
 #   v2000                  by volume, seed 1
 #   n2000-s2 v2000-s2      seed 2: the scatter between packings
 #   n8000 v8000            the largest size, by number and by volume
 #   n4000-s2               seed 2 at 4,000
 #   n2000-s3 v2000-s3      seed 3
-#   v4000 n4000-s3 v4000-s2
+#   v4000
+#   n4000-ic               v0 = 4.896 m/s: the I_c of n2000 (0.1007) at 4,000 spheres
+#   n4000-s3 v4000-s2
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -36,7 +38,7 @@ if [ -n "${NO_START_AFTER:-}" ]; then
   [ "$deadline" -le "$(date -u +%s)" ] && deadline=$((deadline + 86400))
 fi
 
-# one line per configuration: name spheres distribution seed
+# one line per configuration: name spheres distribution seed [v0 m/s, default 4]
 configs() {
   echo "n1000 1000 number 1"
   echo "n2000 2000 number 1"
@@ -50,11 +52,12 @@ configs() {
   echo "n2000-s3 2000 number 3"
   echo "v2000-s3 2000 volume 3"
   echo "v4000 4000 volume 1"
+  echo "n4000-ic 4000 number 1 4.896"
   echo "n4000-s3 4000 number 3"
   echo "v4000-s2 4000 volume 2"
 }
 
-configs | while read -r name n dist seed; do
+configs | while read -r name n dist seed v0; do
   [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]] && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
   if [ -n "$deadline" ] && [ "$(date -u +%s)" -ge "$deadline" ]; then
@@ -63,6 +66,7 @@ configs | while read -r name n dist seed; do
   tmp="$out/.tmp-$name"
   rm -rf "$tmp"; mkdir -p "$tmp"
   args=(--n "$n" --size-distribution "$dist" --seed "$seed")
+  [ -n "$v0" ] && args+=(--v0 "$v0")
   cmd="agglomerate_impact ${args[*]} --out DIR"
   echo "run $name: $cmd ($(date -u +%H:%M))"
   /usr/bin/time -f "%e %U" -o "$tmp/time" nice -n "${NICE:-10}" "$bin" "${args[@]}" --out "$tmp/run" \
