@@ -7,7 +7,8 @@
 DIR (default docs/examples/data/impact-study) holds the study's <name>.csv (the
 program's summary.csv, one row per bond type) and <name>.cmd (wall and CPU seconds);
 the Markdown tables go to stdout. Names: n<N> (diameters uniform by number) or v<N>
-(uniform by volume), -s<seed> for seeds other than 1.
+(uniform by volume), -s<seed> for seeds other than 1, -ic for a run whose v0 gives the
+I_c of the 2,000-sphere runs (compared with them at the end, kept out of the other tables).
 
 Per run and bond type: <d> (number mean), D_0, I_c (Eq. 14, the run's own v_i, D_0,
 <d>), sigma_p/sigma_c beside Eq. 15, D_stop/D_0 (deposit height; centroid height in
@@ -34,7 +35,7 @@ def load(d):
     runs = []
     for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
         name = os.path.basename(path)[:-4]
-        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?", name)
+        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?(-ic)?", name)
         if not m:
             continue
         cmd = open(path[:-4] + ".cmd").read()
@@ -43,7 +44,7 @@ def load(d):
         for row in csv.DictReader(open(path)):
             r = {k: (v if k == "bonds" else float(v)) for k, v in row.items()}
             r.update(name=name, dist="number" if m.group(1) == "n" else "volume", N=int(m.group(2)),
-                     seed=int(m.group(3) or 1), wall=wall, cpu=cpu)
+                     seed=int(m.group(3) or 1), ic=m.group(4) is not None, wall=wall, cpu=cpu)
             r["s_rel"] = r["sigma_p_over_sigma_c"] / r["master_sigma"]
             r["D_diff"] = r["D_stop_over_D0"] - r["master_D"]
             r["E_rel"] = r["dE_norm"] / r["master_E"]
@@ -76,7 +77,7 @@ QUANT = [("s_rel", "(sigma_p/sigma_c) / Eq. 15"), ("D_diff", "D_stop/D_0 - Eq. 1
          ("E_rel", "(Delta E/E)/(v_i/v_p) / Eq. 17"), ("Z", "Z"), ("Z_lost", "Z_lost")]
 
 
-CSV_COLS = ["name", "bonds", "dist", "N", "seed", "mean_d", "D0", "phi", "I_c", "t_peak", "sigma_run_max_over_sigma_c", "sigma_p_over_sigma_c", "master_sigma",
+CSV_COLS = ["name", "bonds", "dist", "N", "seed", "v0", "ic", "mean_d", "D0", "phi", "I_c", "t_peak", "sigma_run_max_over_sigma_c", "sigma_p_over_sigma_c", "master_sigma",
             "s_rel", "D_stop_over_D0", "D_stop_centroid_over_D0", "master_D", "D_diff", "dE_over_E", "dE_norm",
             "master_E", "E_rel", "Z", "Z_lost", "at_rest", "wall", "cpu"]
 
@@ -99,12 +100,12 @@ def main():
             for r in runs:
                 w.writerow([r[c] if isinstance(r[c], str) else f"{r[c]:.6g}" for c in CSV_COLS])
     print("### Runs\n")
-    print("| bonds | sizes | N | seed | <d> um | D_0 mm | phi | I_c | sigma_p/sigma_c (peak stage ms) | largest 0.2 ms mean | Eq. 15 | ratio "
+    print("| bonds | sizes | N | seed | v0 m/s | <d> um | D_0 mm | phi | I_c | sigma_p/sigma_c (peak stage ms) | largest 0.2 ms mean | Eq. 15 | ratio "
           "| D_stop/D_0 (centroid) | Eq. 16 | Delta E/E | (Delta E/E)/(v_i/v_p) | Eq. 17 | ratio "
           "| Z | Z_lost | at rest | wall s | CPU s |")
-    print("|" + "---|" * 23)
+    print("|" + "---|" * 24)
     for r in runs:
-        print(f"| {r['bonds']} | {r['dist']} | {r['N']} | {r['seed']} | {r['mean_d'] * 1e6:.0f} | "
+        print(f"| {r['bonds']} | {r['dist']} | {r['N']} | {r['seed']} | {r['v0']:g} | {r['mean_d'] * 1e6:.0f} | "
               f"{r['D0'] * 1e3:.2f} | {r['phi']:.3f} | {r['I_c']:.4f} | {fmt(r['sigma_p_over_sigma_c'])} ({r['t_peak'] * 1e3:.2f}) | "
               f"{fmt(r['sigma_run_max_over_sigma_c'])} | {fmt(r['master_sigma'])} | "
               f"{fmt(r['s_rel'])} | {fmt(r['D_stop_over_D0'])} ({fmt(r['D_stop_centroid_over_D0'])}) | "
@@ -115,7 +116,7 @@ def main():
           "wall and CPU seconds: the whole program (packing and both bond types), one core, "
           "nice 10, shared machine.")
     for bonds in ("reversible", "irreversible"):
-        rb = [r for r in runs if r["bonds"] == bonds]
+        rb = [r for r in runs if r["bonds"] == bonds and not r["ic"]]
         series = sorted((r for r in rb if r["dist"] == "number" and r["seed"] == 1), key=lambda r: r["N"])
         print(f"\n### {bonds}: size series (by number, seed 1)\n")
         print("| quantity | " + " | ".join(f"N = {r['N']}" for r in series) + " | changes from one N to the next |"
@@ -154,6 +155,23 @@ def main():
             print(f"| {N} | {seed} | {n['mean_d'] * 1e6:.0f} -> {v['mean_d'] * 1e6:.0f} | "
                   f"{n['I_c']:.4f} -> {v['I_c']:.4f} | "
                   + " | ".join(f"{v[key] - n[key]:+.3f}" for key, _ in QUANT) + " |")
+    ic = [r for r in runs if r["ic"]]
+    if ic:
+        print("\n### Same I_c, more spheres (-ic runs against the 2,000-sphere runs of the same sizes)\n")
+        print("| bonds | run | N | I_c | sigma_p/sigma_c | Eq. 15 | D_stop/D_0 (centroid) | Eq. 16 | Delta E/E "
+              "| (Delta E/E)/(v_i/v_p) | Eq. 17 | Z | Z_lost |")
+        print("|" + "---|" * 13)
+        for r in ic:
+            ref = [x for x in runs if x["bonds"] == r["bonds"] and x["dist"] == r["dist"] and x["N"] == 2000
+                   and not x["ic"]]
+            rows = [(f"N = 2000, {len(ref)} seeds (mean +- sd)", ref), (r["name"], [r])]
+            for label, g in rows:
+                def c(key, p=3):
+                    m, sd = mean_sd([x[key] for x in g])
+                    return f"{m:.{p}f}" + (f" +- {sd:.{p}f}" if len(g) > 1 else "")
+                print(f"| {r['bonds']} | {label} | {g[0]['N']} | {c('I_c', 4)} | {c('sigma_p_over_sigma_c')} | "
+                      f"{c('master_sigma')} | {c('D_stop_over_D0')} ({c('D_stop_centroid_over_D0')}) | {c('master_D')} | "
+                      f"{c('dE_over_E')} | {c('dE_norm', 4)} | {c('master_E', 4)} | {c('Z', 2)} | {c('Z_lost', 2)} |")
 
 
 if __name__ == "__main__":
