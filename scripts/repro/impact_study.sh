@@ -12,11 +12,10 @@
 #   v2000                  by volume, seed 1
 #   n2000-s2 v2000-s2      seed 2: the scatter between packings
 #   n8000 v8000            the largest size, by number and by volume
+#   n4000-ic               v0 = 4.896 m/s: the I_c of n2000 (0.1007) at 4,000 spheres
 #   n4000-s2               seed 2 at 4,000
 #   n2000-s3 v2000-s3      seed 3
-#   v4000
-#   n4000-ic               v0 = 4.896 m/s: the I_c of n2000 (0.1007) at 4,000 spheres
-#   n4000-s3 v4000-s2
+#   v4000 n4000-s3 v4000-s2
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -48,11 +47,11 @@ configs() {
   echo "v2000-s2 2000 volume 2"
   echo "n8000 8000 number 1"
   echo "v8000 8000 volume 1"
+  echo "n4000-ic 4000 number 1 4.896"
   echo "n4000-s2 4000 number 2"
   echo "n2000-s3 2000 number 3"
   echo "v2000-s3 2000 volume 3"
   echo "v4000 4000 volume 1"
-  echo "n4000-ic 4000 number 1 4.896"
   echo "n4000-s3 4000 number 3"
   echo "v4000-s2 4000 volume 2"
 }
