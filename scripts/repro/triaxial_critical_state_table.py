@@ -25,7 +25,7 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
    the dense packing's critical state at each E. --stiff-at: at these sigma_3 (kPa) the
-   tables below use the E = 1 GPa runs of DIR2 (dense only) instead of DIR's.
+   tables below use the E = 1 GPa runs of DIR2 instead of DIR's.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -52,10 +52,11 @@ def parse_all(path):
     r["S_r0"] = num("S_r0 =", t)
     r["dt"] = num("dt =", t.splitlines()[0])
     m = re.match(r"s(\d+)-([dl])-", r["name"])
-    ms = re.match(r"E([0-9.]+)-s(\d+)-", r["name"])
+    ms = re.match(r"E([0-9.]+)-s(\d+)-(?:([dl])-)?", r["name"])
     if not m and not ms:
-        raise SystemExit(f"{path}: name not of the form s<sigma_3>-<d|l>-... or E<GPa>-s<sigma_3>-...")
-    r["prep"] = m.group(2) if m else "d"  # the stiffness study shears the dense packing
+        raise SystemExit(f"{path}: name not of the form s<sigma_3>-<d|l>-... or E<GPa>-s<sigma_3>-[l-]...")
+    # the stiffness study shears the dense packing unless the name says l (loose)
+    r["prep"] = m.group(2) if m else (ms.group(3) or "d")
     cmd = path[:-4] + ".cmd"
     e = re.search(r"--E ([-+0-9.eE]+)", open(cmd).read()) if os.path.exists(cmd) else None
     r["E"] = float(e.group(1)) if e else 1e8
@@ -135,11 +136,11 @@ def main():
     stiffness_table(runs, stiff)
     if stiff_at:
         # at these sigma_3 the analysis takes the E = 1 GPa runs of the stiffness study
-        # (dense only) in place of the E = 0.1 GPa ones
+        # in place of the E = 0.1 GPa ones
         runs = [r for r in runs if r["conf"] not in stiff_at] + \
                [r for r in stiff if r["conf"] in stiff_at and r["E"] == 1e9]
         print(f"sigma_3 = {', '.join(f'{c:g}' for c in sorted(stiff_at))} kPa: the E = 1 GPa runs of "
-              f"{stiff_dir} (dense) in place of the E = 0.1 GPa ones.\n")
+              f"{stiff_dir} in place of the E = 0.1 GPa ones.\n")
     by = {}
     for r in runs:
         by.setdefault((r["conf"], r["S"]), {})[r["prep"]] = r
