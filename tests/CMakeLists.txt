@@ -63,6 +63,14 @@ add_test(NAME examples/minimal
                  $<TARGET_FILE:pendular-homogenize> ${PROJECT_SOURCE_DIR})
 set_tests_properties(examples/minimal PROPERTIES LABELS examples)
 
+# triaxial --packing: read back to the bit; a file of other settings or a damaged one is
+# refused and left alone (the scene programs are not built under the sanitizers).
+if(TARGET triaxial)
+  add_test(NAME examples/triaxial_packing
+           COMMAND bash ${PROJECT_SOURCE_DIR}/examples/triaxial/check_packing.sh $<TARGET_FILE:triaxial>)
+  set_tests_properties(examples/triaxial_packing PROPERTIES LABELS examples)
+endif()
+
 # The demos, as tests (scripts/demo, README command 1, runs the programs directly;
 # the `demo` test preset runs label `demo`):
 # force-vs-gap curves of every law, and the main demo, [AgglomerateImpact]'s agglomerate

@@ -22,15 +22,17 @@
 // docs/examples/triaxial.md.
 #include <cmath>
 #include <cstdio>
+#include <charconv>
 #include <cstdlib>
-#include <stdexcept>
-#include <unistd.h>
-#include <utility>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include "scene.hpp"
 #include <pendular/core/text.hpp>
@@ -117,7 +119,6 @@ void plots(const std::string& out, const char* script) {
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "triaxial: gnuplot failed\n");
 }
 
-
 sc::triaxial_packing consolidate_logged(const sc::triaxial_config& c) {
   std::fprintf(stderr, "triaxial: consolidating %zu spheres to %.4g kPa\n", c.n, c.confining / 1e3);
   return sc::consolidate(c);
@@ -128,6 +129,13 @@ sc::triaxial_packing consolidate_logged(const sc::triaxial_config& c) {
 // (name=value), the box (lo, hi), the step, then "x y z R" per sphere [m, s]; numbers
 // with 17 digits, so a packing read back is the packing written, to the bit.
 constexpr const char* packing_title = "# pendular triaxial packing 1";
+
+// The shortest text that reads back as v (std::to_chars).
+std::string shortest(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::vector<std::pair<std::string, double>> packing_settings(const sc::triaxial_config& c) {
   return {{"n", double(c.n)},           {"seed", double(c.seed)},
@@ -145,7 +153,7 @@ void write_packing(const std::string& path, const sc::triaxial_config& c, const 
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write packing file '" + tmp + "'");
   std::fprintf(f, "%s\n", packing_title);
-  for (const auto& [k, v] : packing_settings(c)) std::fprintf(f, "%s=%.17g ", k.c_str(), v);
+  for (const auto& [k, v] : packing_settings(c)) std::fprintf(f, "%s=%s ", k.c_str(), shortest(v).c_str());
   std::fprintf(f, "\n%.17g %.17g %.17g %.17g %.17g %.17g\n%.17g\n", pk.lo[0], pk.lo[1], pk.lo[2], pk.hi[0], pk.hi[1],
                pk.hi[2], pk.dt);
   for (std::size_t i = 0; i < pk.R.size(); ++i)
@@ -179,12 +187,9 @@ sc::triaxial_packing read_packing(const std::string& path, const sc::triaxial_co
       if (eq == std::string_view::npos || tok[i].substr(0, eq) != want[i].first)
         throw parse_error(path, ln, "field " + std::to_string(i + 1) + ": expected '" + want[i].first + "=...'");
       const double v = text::to_double(tok[i].substr(eq + 1), text::field_loc{path, ln, i + 1, want[i].first});
-      if (v != want[i].second) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "field %s: the packing has %.17g, this run needs %.17g (consolidate again: "
-                      "remove the file or name another)", want[i].first.c_str(), v, want[i].second);
-        throw parse_error(path, ln, buf);
-      }
+      if (v != want[i].second)
+        throw parse_error(path, ln, "field " + want[i].first + ": the packing has " + shortest(v) + ", this run needs " +
+                                        shortest(want[i].second) + " (consolidate again: remove the file or name another)");
     }
   }
   sc::triaxial_packing pk;
@@ -215,8 +220,9 @@ sc::triaxial_packing read_packing(const std::string& path, const sc::triaxial_co
 sc::triaxial_packing load_or_consolidate(const sc::triaxial_config& c, const std::string& path) {
   sc::check(c);
   if (std::filesystem::exists(path)) {
+    auto pk = read_packing(path, c);
     std::fprintf(stderr, "triaxial: packing read from %s\n", path.c_str());
-    return read_packing(path, c);
+    return pk;
   }
   auto pk = consolidate_logged(c);
   write_packing(path, c, pk);
