@@ -133,6 +133,8 @@ def main():
     if not runs:
         raise SystemExit(f"no *.txt in {d}")
     stiff = [parse_all(p) for p in sorted(glob.glob(os.path.join(stiff_dir, "*.txt")))]
+    print(f"Written by `scripts/repro/triaxial_critical_state_table.py {' '.join(sys.argv[1:])}` from the "
+          f"`.txt` summaries in {d} and {stiff_dir} (commands, commits and run times in their `.cmd` files).\n")
     stiffness_table(runs, stiff)
     if stiff_at:
         # at these sigma_3 the analysis takes the E = 1 GPa runs of the stiffness study
