@@ -25,11 +25,8 @@ out=${2:-$here/docs/examples/data/cohesion-study}
 n=${N:-2000}
 mkdir -p "$out"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
-stop_at=
-if [ -n "${NO_START_AFTER:-}" ]; then
-  stop_at=$(date -u -d "today $NO_START_AFTER" +%s)
-  [ "$stop_at" -lt "$(date -u +%s)" ] && stop_at=$((stop_at + 86400))
-fi
+. "$here/scripts/repro/study_common.sh"
+stop_at=$(study_deadline)
 
 # name mode size_ratio seed V_b/(<d>/2)^3 gravity_m_s2 dry(yes: the dry runs too)
 # (tension: the packing of the shear configuration of that seed, pulled apart
@@ -78,11 +75,8 @@ v1e-5-s5     shear   2      5      1e-5   9.81   no
 "
 echo "$configs" | while read -r name mode ratio seed vr g dry; do
   [ -z "$name" ] && continue
-  if [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]]; then continue; fi
+  study_skip "$name" "$stop_at" && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
-  if [ -n "$stop_at" ] && [ "$(date -u +%s)" -gt "$stop_at" ]; then
-    echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
-  fi
   tmp="$out/.tmp-$name"
   rm -rf "$tmp"; mkdir -p "$tmp"
   if [ "$mode" = shear ]; then

@@ -30,12 +30,8 @@ bin=${1:-$here/build/dev/examples/agglomerate_impact}
 out=${2:-$here/docs/examples/data/impact-study}
 mkdir -p "$out"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
-# NO_START_AFTER is the next HH:MM UTC after the start (a study may run past midnight)
-deadline=
-if [ -n "${NO_START_AFTER:-}" ]; then
-  deadline=$(date -u -d "$NO_START_AFTER" +%s)
-  [ "$deadline" -le "$(date -u +%s)" ] && deadline=$((deadline + 86400))
-fi
+. "$here/scripts/repro/study_common.sh"
+deadline=$(study_deadline)
 
 # one line per configuration: name spheres distribution seed [v0 m/s, default 4]
 configs() {
@@ -57,11 +53,8 @@ configs() {
 }
 
 configs | while read -r name n dist seed v0; do
-  [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]] && continue
+  study_skip "$name" "$deadline" && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
-  if [ -n "$deadline" ] && [ "$(date -u +%s)" -ge "$deadline" ]; then
-    echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
-  fi
   tmp="$out/.tmp-$name"
   rm -rf "$tmp"; mkdir -p "$tmp"
   args=(--n "$n" --size-distribution "$dist" --seed "$seed")

@@ -35,12 +35,8 @@ n=${N:-4000}
 packings=${PACKINGS:-${XDG_CACHE_HOME:-$HOME/.cache}/pendular/triaxial-packings}
 mkdir -p "$out" "$packings"
 commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
-# NO_START_AFTER is the next HH:MM UTC after the start (a study may run past midnight)
-deadline=
-if [ -n "${NO_START_AFTER:-}" ]; then
-  deadline=$(date -u -d "$NO_START_AFTER" +%s)
-  [ "$deadline" -le "$(date -u +%s)" ] && deadline=$((deadline + 86400))
-fi
+. "$here/scripts/repro/study_common.sh"
+deadline=$(study_deadline)
 
 # one line per configuration: name confining_kPa suction_kPa limit mu_prep E_Pa seed
 # (suction 0 = dry; the limit is then irrelevant and written -)
@@ -82,11 +78,8 @@ configs() {
 }
 
 configs | while read -r name conf suc lim mu E seed; do
-  [ -n "${ONLY:-}" ] && ! [[ "$name" =~ $ONLY ]] && continue
+  study_skip "$name" "$deadline" && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
-  if [ -n "$deadline" ] && [ "$(date -u +%s)" -ge "$deadline" ]; then
-    echo "stop: $(date -u +%H:%M) is after NO_START_AFTER=$NO_START_AFTER"; break
-  fi
   tmp="$out/.tmp-$name"
   rm -rf "$tmp"; mkdir -p "$tmp"
   args=(--n "$n" --confining "$conf" --mu-prep "$mu" --E "$E" --seed "$seed")
