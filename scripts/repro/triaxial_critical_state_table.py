@@ -25,7 +25,8 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
    the dense packing's critical state at each E. --stiff-at: at these sigma_3 (kPa) the
-   tables below use the E = 1 GPa runs of DIR2 instead of DIR's.
+   tables below use the E = 1 GPa runs of DIR2 instead of DIR's, and the means there are
+   the dense packing's (the loose one ran dry only).
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -138,7 +139,7 @@ def main():
     stiffness_table(runs, stiff)
     if stiff_at:
         # at these sigma_3 the analysis takes the E = 1 GPa runs of the stiffness study
-        # in place of the E = 0.1 GPa ones
+        # in place of the E = 0.1 GPa ones (the means: dense only, see below)
         runs = [r for r in runs if r["conf"] not in stiff_at] + \
                [r for r in stiff if r["conf"] in stiff_at and r["E"] == 1e9]
         print(f"sigma_3 = {', '.join(f'{c:g}' for c in sorted(stiff_at))} kPa: the E = 1 GPa runs of "
@@ -175,7 +176,9 @@ def main():
     # means of dense and loose
     avg = {}
     for key, pr in by.items():
-        pair = list(pr.values())
+        # at the --stiff-at pressures only the dense packing ran wet: its dry run is the
+        # reference there (the loose one is in the dense-and-loose table above)
+        pair = [pr["d"]] if key[0] in stiff_at and "d" in pr else list(pr.values())
         m = {k: mean_of(pair, k) for k in ("q", "p", "p_cont", "q_cont", "e", "S_r", "Z_s", "Z_w", "dDs", "dG",
                                            "dDsG", "dDw", "Ms20", "Mw21", "f_cont0", "f_cap0", "f_cap_max", "Bo")}
         m["M"] = m["q"] / m["p"]
