@@ -8,9 +8,11 @@
 #                   contact-only limit, and the dry shear, at sigma_3 = 10, 40, 100 kPa
 #                   (one packing per sigma_3, mu_prep 0.1)
 #   critical-state  the contact-only limit at the seven suctions of Table 2 and dry, a dense
-#                   (mu_prep 0) and a loose (mu_prep 0.5) packing, sigma_3 = 10, 200, 50,
-#                   20, 100 kPa (in that order; at 200 kPa E = 0.1 GPa is too soft: see
-#                   stiffness)
+#                   (mu_prep 0) and a loose (mu_prep 0.5) packing, E = 0.1 GPa, sigma_3 =
+#                   10 and 200 kPa (at 200 kPa 0.1 GPa is too soft, see stiffness: those
+#                   runs are the evidence; other pressures need p/E <= 2e-5, a study of
+#                   their own with E in the names, so no result of another E is skipped
+#                   as done)
 #   stiffness       E = 1 GPa, dense, sigma_3 = 200 and 10 kPa, dry and S = 100 kPa (E = 0.1
 #                   GPa is in critical-state); the other six suctions at 200 kPa and
 #                   E = 1 GPa; E = 10 GPa dry at 200 kPa; the loose packing (mu_prep
@@ -52,7 +54,7 @@ configs() {
         done
       done ;;
     critical-state)
-      for s3 in 10 200 50 20 100; do
+      for s3 in 10 200; do
         for prep in d l; do
           mu=0; [ "$prep" = l ] && mu=0.5
           echo "s$s3-$prep-dry $s3 0 - $mu 1e8 2"
