@@ -16,6 +16,8 @@
 #   n4000-s2               seed 2 at 4,000
 #   n2000-s3 v2000-s3      seed 3
 #   v4000 n4000-s3 v4000-s2
+#   n31470-rev n31470-irr  the paper's 31,470 spheres, one bond type each (so two
+#                          instances with ONLY filters use both cores)
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -33,7 +35,7 @@ commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
 . "$here/scripts/repro/study_common.sh"
 deadline=$(study_deadline)
 
-# one line per configuration: name spheres distribution seed [v0 m/s, default 4]
+# one line per configuration: name spheres distribution seed [v0 m/s, - for 4] [bonds, default both]
 configs() {
   echo "n1000 1000 number 1"
   echo "n2000 2000 number 1"
@@ -50,15 +52,19 @@ configs() {
   echo "v4000 4000 volume 1"
   echo "n4000-s3 4000 number 3"
   echo "v4000-s2 4000 volume 2"
+  echo "n31470-rev 31470 number 1 - reversible"
+  echo "n31470-irr 31470 number 1 - irreversible"
 }
 
-configs | while read -r name n dist seed v0; do
+configs | while read -r name n dist seed v0 bonds; do
   study_skip "$name" "$deadline" && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
   tmp="$out/.tmp-$name"
   rm -rf "$tmp"; mkdir -p "$tmp"
   args=(--n "$n" --size-distribution "$dist" --seed "$seed")
-  [ -n "$v0" ] && args+=(--v0 "$v0")
+  [ -n "$v0" ] && [ "$v0" != - ] && args+=(--v0 "$v0")
+  [ -n "$bonds" ] && args+=(--bonds "$bonds")
+  ran=${bonds:-reversible irreversible}; [ "$ran" = both ] && ran="reversible irreversible"
   cmd="agglomerate_impact ${args[*]} --out DIR"
   echo "run $name: $cmd ($(date -u +%H:%M))"
   /usr/bin/time -f "%e %U" -o "$tmp/time" nice -n "${NICE:-10}" "$bin" "${args[@]}" --out "$tmp/run" \
@@ -66,8 +72,8 @@ configs | while read -r name n dist seed v0; do
   read -r wall cpu < "$tmp/time"
   printf 'command: %s\ncommit: %s (plus the working tree at the time)\ndate: %s\nwall_s: %s\ncpu_s: %s\n' \
     "$cmd" "$commit" "$(date -u +%FT%TZ)" "$wall" "$cpu" > "$tmp/cmd"
-  for b in reversible irreversible; do gzip -9n < "$tmp/run/series_$b.csv" > "$tmp/series-$b.csv.gz"; done
-  for b in reversible irreversible; do mv "$tmp/series-$b.csv.gz" "$out/$name-series-$b.csv.gz"; done
+  for b in $ran; do gzip -9n < "$tmp/run/series_$b.csv" > "$tmp/series-$b.csv.gz"; done
+  for b in $ran; do mv "$tmp/series-$b.csv.gz" "$out/$name-series-$b.csv.gz"; done
   mv "$tmp/run/summary.csv" "$out/$name.csv"
   mv "$tmp/cmd" "$out/$name.cmd"
   mv "$tmp/stdout" "$out/$name.txt"
