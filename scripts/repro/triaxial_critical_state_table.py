@@ -3,14 +3,15 @@
 critical-state) beside [CriticalStateDEM] Table 2 and Eqs. 5, 6, 8, 12-15.
 
     scripts/repro/triaxial_critical_state_table.py [--csv FILE] [--stiffness DIR2]
-        [--stiff-at 200] [DIR]
+        [--stiff-at 10:1,50:2.5,200:10] [DIR]
 
 DIR (default docs/examples/data/triaxial-critical-state) holds the study's <name>.txt
 summaries, named s<sigma_3>-<d|l>-<dry|S<suction>> (d: dense, mu_prep 0; l: loose,
 mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces in uN.
 
-1. Dense against loose: the start and the critical state of each pair (the paper: one
-   critical state for both, Figs. 5, 13-15).
+1. Dense against loose: the start and the critical state of each pair at the same sigma_3,
+   suction and E, from DIR and DIR2 (the paper: one critical state for both, Figs. 5,
+   13-15).
 2. The paper's figures are means of the dense and the loose sample; so are these (a
    configuration with only one of the two is marked and used as it is): M = q/p,
    q_cont/p_cont, p_cap = p - p_cont, e, S_r, q/p' with Bishop's p' = p + S_r S
@@ -24,9 +25,10 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    (M - M_s = alpha_w Bo, through the origin), lambda_w of Eq. 15 with the dry fit's
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
-   the dense packing's critical state at each E. --stiff-at: at these sigma_3 (kPa) the
-   tables below use the E = 1 GPa runs of DIR2 instead of DIR's, and the means there are
-   the dense packing's (the loose one ran dry only).
+   the dense packing's critical state at each E. --stiff-at sigma_3[:E],...: at these
+   sigma_3 (kPa) tables 2 and 3 use the runs of DIR2 at E GPa (default 1) instead of DIR's,
+   and the means there are the dense packing's (the loose one did not run at every
+   suction); a sigma_3 that DIR lacks is added from DIR2 this way.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -120,14 +122,16 @@ def main():
     args = sys.argv[1:]
     csv = None
     stiff_dir = "docs/examples/data/triaxial-stiffness"
-    stiff_at = set()
+    stiff_at = {}  # sigma_3 kPa -> E Pa
     while len(args) >= 2 and args[0] in ("--csv", "--stiffness", "--stiff-at"):
         if args[0] == "--csv":
             csv = args[1]
         elif args[0] == "--stiffness":
             stiff_dir = args[1]
         else:
-            stiff_at = {float(v) for v in args[1].split(",")}
+            for v in args[1].split(","):
+                c, _, e = v.partition(":")
+                stiff_at[float(c)] = float(e or 1) * 1e9
         args = args[2:]
     d = args[0] if args else "docs/examples/data/triaxial-critical-state"
     runs = [parse_all(p) for p in sorted(glob.glob(os.path.join(d, "*.txt")))]
@@ -137,13 +141,17 @@ def main():
     print(f"Written by `scripts/repro/triaxial_critical_state_table.py {' '.join(sys.argv[1:])}` from the "
           f"`.txt` summaries in {d} and {stiff_dir} (commands, commits and run times in their `.cmd` files).\n")
     stiffness_table(runs, stiff)
+    pairs = {}
+    for r in runs + stiff:
+        pairs.setdefault((r["conf"], r["S"], r["E"]), {})[r["prep"]] = r
     if stiff_at:
-        # at these sigma_3 the analysis takes the E = 1 GPa runs of the stiffness study
-        # in place of the E = 0.1 GPa ones (the means: dense only, see below)
+        # at these sigma_3 the analysis takes the stiffness study's runs at the E given
+        # in place of DIR's (the means: dense only, see below)
         runs = [r for r in runs if r["conf"] not in stiff_at] + \
-               [r for r in stiff if r["conf"] in stiff_at and r["E"] == 1e9]
-        print(f"sigma_3 = {', '.join(f'{c:g}' for c in sorted(stiff_at))} kPa: the E = 1 GPa runs of "
-              f"{stiff_dir} in place of the E = 0.1 GPa ones.\n")
+               [r for r in stiff if r["E"] == stiff_at.get(r["conf"])]
+        print("In the tables after the dense-and-loose one: " + ", ".join(
+            f"sigma_3 = {c:g} kPa at E = {E / 1e9:g} GPa" for c, E in sorted(stiff_at.items())) +
+              f" from {stiff_dir}; the other pressures from {d}.\n")
     by = {}
     for r in runs:
         by.setdefault((r["conf"], r["S"]), {})[r["prep"]] = r
@@ -153,22 +161,22 @@ def main():
           f"{len(runs)} runs. Critical state = means over eps_1 in [0.27, 0.40].\n")
 
     print("### Dense and loose\n")
-    print("| sigma_3 | S | e0 dense / loose | S_r0 % dense / loose | e dense / loose | M dense / loose | S_r % dense / loose | "
+    print("| sigma_3 | S | E GPa | e0 dense / loose | S_r0 % dense / loose | e dense / loose | M dense / loose | S_r % dense / loose | "
           "omega_s dense / loose | omega_w dense / loose | dD^s dense / loose |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    de, dM = [], []
-    for (c, S), pr in sorted(by.items()):
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    de, dM, e0 = [], [], []
+    for (c, S, E), pr in sorted(pairs.items()):
         if len(pr) < 2:
             continue
         a, b = pr["d"], pr["l"]
         de.append(abs(a["e"] - b["e"]))
         dM.append(abs(a["M"] - b["M"]))
-        print(f"| {c:g} | {S:g} | {a['e0']:.3f} / {b['e0']:.3f} | {a['S_r0']:.3g} / {b['S_r0']:.3g} | "
+        e0.append(abs(a["e0"] - b["e0"]))
+        print(f"| {c:g} | {S:g} | {E / 1e9:g} | {a['e0']:.3f} / {b['e0']:.3f} | {a['S_r0']:.3g} / {b['S_r0']:.3g} | "
               f"{a['e']:.3f} / {b['e']:.3f} | "
               f"{a['M']:.3f} / {b['M']:.3f} | {a['S_r']:.3g} / {b['S_r']:.3g} | {a['Z_s']:.2f} / {b['Z_s']:.2f} | "
               f"{a['Z_w']:.2f} / {b['Z_w']:.2f} | {a['dDs']:.3f} / {b['dDs']:.3f} |")
     if de:
-        e0 = [abs(pr["d"]["e0"] - pr["l"]["e0"]) for pr in by.values() if len(pr) == 2]
         print(f"\n{len(de)} pairs: |e0 dense - e0 loose| mean {sum(e0) / len(e0):.3f}; at the critical state "
               f"|e dense - e loose| mean {sum(de) / len(de):.4f}, largest {max(de):.4f}; |M dense - M loose| "
               f"mean {sum(dM) / len(dM):.4f}, largest {max(dM):.4f}.\n")
