@@ -8,7 +8,8 @@ DIR (default docs/examples/data/impact-study) holds the study's <name>.csv (the
 program's summary.csv, one row per bond type) and <name>.cmd (wall and CPU seconds);
 the Markdown tables go to stdout. Names: n<N> (diameters uniform by number) or v<N>
 (uniform by volume), -s<seed> for seeds other than 1, -ic for a run whose v0 gives the
-I_c of the 2,000-sphere runs (compared with them at the end, kept out of the other tables).
+I_c of the 2,000-sphere runs (compared with them at the end, kept out of the other tables);
+-rev or -irr for a run of one bond type (its run time is that bond type's alone).
 
 Per run and bond type: <d> (number mean), D_0, I_c (Eq. 14, the run's own v_i, D_0,
 <d>), sigma_p/sigma_c beside Eq. 15, D_stop/D_0 (deposit height; centroid height in
@@ -17,7 +18,8 @@ run's own I_c with the paper's coefficients (the program's master_* columns), Z,
 Then, for the runs by number of seed 1: the change of each ratio to the paper from one
 N to the next; the scatter over seeds at one N; the change from number to volume at the
 same N and seed; and a fit q(N) = q_inf + A N^(-1/3) (surface-to-volume scaling of a
-sphere of N grains) evaluated at the paper's 31,470 spheres and at N -> infinity.
+sphere of N grains) over the sizes below the paper's 31,470 spheres, evaluated there
+(beside the run at 31,470, when there is one) and at N -> infinity.
 --csv FILE also writes the per-run values (one row per run and bond type) for
 docs/plots/impact_study.gp.
 """
@@ -35,7 +37,7 @@ def load(d):
     runs = []
     for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
         name = os.path.basename(path)[:-4]
-        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?(-ic)?", name)
+        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?(-ic)?(?:-(rev|irr))?", name)
         if not m:
             continue
         cmd = open(path[:-4] + ".cmd").read()
@@ -44,7 +46,8 @@ def load(d):
         for row in csv.DictReader(open(path)):
             r = {k: (v if k == "bonds" else float(v)) for k, v in row.items()}
             r.update(name=name, dist="number" if m.group(1) == "n" else "volume", N=int(m.group(2)),
-                     seed=int(m.group(3) or 1), ic=m.group(4) is not None, wall=wall, cpu=cpu)
+                     seed=int(m.group(3) or 1), ic=m.group(4) is not None, wall=wall, cpu=cpu,
+                     one_bond=m.group(5) is not None)
             r["s_rel"] = r["sigma_p_over_sigma_c"] / r["master_sigma"]
             r["D_diff"] = r["D_stop_over_D0"] - r["master_D"]
             r["E_rel"] = r["dE_norm"] / r["master_E"]
@@ -111,23 +114,25 @@ def main():
               f"{fmt(r['s_rel'])} | {fmt(r['D_stop_over_D0'])} ({fmt(r['D_stop_centroid_over_D0'])}) | "
               f"{fmt(r['master_D'])} | {fmt(r['dE_over_E'])} | {r['dE_norm']:.4f} | {r['master_E']:.4f} | "
               f"{r['E_rel']:.2f} | {r['Z']:.2f} | {r['Z_lost']:.2f} | {'yes' if r['at_rest'] else 'no'} | "
-              f"{r['wall']:.0f} | {r['cpu']:.0f} |")
+              f"{r['wall']:.0f}{' *' if r['one_bond'] else ''} | {r['cpu']:.0f}{' *' if r['one_bond'] else ''} |")
     print("\nphi: solid fraction in the sphere of the bounding diameter D_0 (sets V_agg of Eq. 11). "
-          "wall and CPU seconds: the whole program (packing and both bond types), one core, "
-          "nice 10, shared machine.")
+          "wall and CPU seconds: the whole program (packing and both bond types; * packing and this "
+          "bond type only), one core, nice 5-10, shared machine.")
     for bonds in ("reversible", "irreversible"):
         rb = [r for r in runs if r["bonds"] == bonds and not r["ic"]]
         series = sorted((r for r in rb if r["dist"] == "number" and r["seed"] == 1), key=lambda r: r["N"])
         print(f"\n### {bonds}: size series (by number, seed 1)\n")
+        below = [r for r in series if r["N"] < N_PAPER]
+        fit = len(below) >= 3
         print("| quantity | " + " | ".join(f"N = {r['N']}" for r in series) + " | changes from one N to the next |"
-              + (f" fit at N = {N_PAPER} | fit N -> inf |" if len(series) >= 3 else ""))
-        print("|---|" + "---|" * (len(series) + 1) + ("---|---|" if len(series) >= 3 else ""))
+              + (f" fit over N < {N_PAPER}, at {N_PAPER} | fit N -> inf |" if fit else ""))
+        print("|---|" + "---|" * (len(series) + 1) + ("---|---|" if fit else ""))
         for key, label in QUANT:
             vals = [r[key] for r in series]
             ch = ", ".join(f"{b - a:+.3f}" for a, b in zip(vals, vals[1:]))
             line = f"| {label} | " + " | ".join(fmt(v) for v in vals) + f" | {ch} |"
-            if len(series) >= 3:
-                qi, A = fit_inv_cbrt([(r["N"], r[key]) for r in series])
+            if fit:
+                qi, A = fit_inv_cbrt([(r["N"], r[key]) for r in below])
                 line += f" {fmt(qi + A * N_PAPER ** (-1 / 3))} | {fmt(qi)} |"
             print(line)
         print(f"\n### {bonds}: scatter over seeds (same N and sizes)\n")
