@@ -11,7 +11,7 @@ set datafile columnheaders
 set multiplot layout 1,3 title 'Agglomerate impact at v0 = 4 m/s against N (circles: uniform by number, triangles: by volume; filled: reversible, open: irreversible)'
 set xlabel 'spheres N'
 set logscale x
-set xrange [700:12000]
+set xrange [700:45000]
 set key top left
 sel(b, d, c) = (strcol('bonds') eq b && strcol('dist') eq d && column('ic') == 0) ? column(c) : 1/0
 rv = '#1b7837'; ir = '#d73027'

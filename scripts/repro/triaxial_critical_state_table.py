@@ -16,7 +16,10 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    configuration with only one of the two is marked and used as it is): M = q/p,
    q_cont/p_cont, p_cap = p - p_cont, e, S_r, q/p' with Bishop's p' = p + S_r S
    (Eqs. 7-8), the bond number Bo = f_cap_max / (p d^2), the mean contact and
-   capillary forces f_cont0, f_cap0, the anisotropies.
+   capillary forces f_cont0, f_cap0, the anisotropies, and dD^s dG^sf / 3: the joint
+   anisotropy D_1 G_1 - D_3 G_3 of traceless tensors that are coaxial and axisymmetric
+   about axis 1 (D_2 = D_3 = -D_1 / 2, so D_1 = 2 dD / 3), which is positive whenever
+   dD^s and dG^sf are.
 3. Fits: dry M_s (Eq. 5, through the origin) and Gamma_s, lambda_s (Eq. 6, xi = 1, by
    least squares); per suction M_w of Eq. 12 (q - M_s p_cont = M_w (p - p_cont), least
    squares through the origin; with the dry fit's M_s and with 0.73; and one point per
@@ -205,13 +208,14 @@ def main():
     wet = {k: m for k, m in avg.items() if k[1] > 0}
 
     print("### Dry (means of dense and loose)\n")
-    print("| sigma_3 | M | e | p | omega_s | dD^s | dG^sf | dD^sG^sf | f_cont0 | M_s Eq. 20 |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("| sigma_3 | M | e | p | omega_s | dD^s | dG^sf | dD^sG^sf | dD^s dG^sf / 3 | f_cont0 | M_s Eq. 20 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for c in sorted(dry):
         m = dry[c]
         mark = "" if m["both"] else " *"
         print(f"| {c:g}{mark} | {m['M']:.3f} | {m['e']:.3f} | {m['p']:.2f} | {m['Z_s']:.2f} | {m['dDs']:.3f} | "
-              f"{m['dG']:.3f} | {m['dDsG']:+.3f} | {1e6 * m['f_cont0']:.3f} | {m['Ms20']:.3f} |")
+              f"{m['dG']:.3f} | {m['dDsG']:+.3f} | {m['dDs'] * m['dG'] / 3:+.3f} | {1e6 * m['f_cont0']:.3f} | "
+              f"{m['Ms20']:.3f} |")
     Ms_fit = Ms_se = G_s = l_s = None
     if dry:
         Ms_fit, Ms_se = fit_origin([m["p"] for m in dry.values()], [m["q"] for m in dry.values()])
@@ -229,8 +233,9 @@ def main():
 
     print("### Wet (means of dense and loose; * only one of the two)\n")
     print("| S | sigma_3 | M | Eq. 13 (Table 2) | q_cont/p_cont | dry M | q/p' (Bishop) | p | p_cap | e | dry e | "
-          "S_r % (Table 2) | Bo | f_cont0 | f_cap0 | 2/5 dD^w | dD^s | dG^sf | dD^sG^sf | omega_s, omega_w |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "S_r % (Table 2) | Bo | f_cont0 | f_cap0 | 2/5 dD^w | dD^s | dG^sf | dD^sG^sf | dD^s dG^sf / 3 | "
+          "omega_s, omega_w |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for (c, S) in sorted(wet, key=lambda k: (k[1], k[0])):
         m = wet[(c, S)]
         t2 = TABLE2.get(int(round(S)))
@@ -243,7 +248,8 @@ def main():
               f"{dr['M'] if dr else float('nan'):.3f} | {m['q'] / pb:.3f} | {m['p']:.2f} | {m['p_cap']:.2f} | "
               f"{m['e']:.3f} | {dr['e'] if dr else float('nan'):.3f} | {m['S_r']:.3g} ({t2[0] if t2 else '-'}) | "
               f"{m['Bo']:.3f} | {1e6 * m['f_cont0']:.3f} | {1e6 * m['f_cap0']:+.3f} | {m['Mw21']:.3f} | "
-              f"{m['dDs']:.3f} | {m['dG']:.3f} | {m['dDsG']:+.3f} | {m['Z_s']:.2f}, {m['Z_w']:.2f} |")
+              f"{m['dDs']:.3f} | {m['dG']:.3f} | {m['dDsG']:+.3f} | {m['dDs'] * m['dG'] / 3:+.3f} | "
+              f"{m['Z_s']:.2f}, {m['Z_w']:.2f} |")
 
     print("\n### Per suction: fits over the confining stresses\n")
     print("| S | sigma_3 used | M_w, M_s = dry fit | M_w, M_s = 0.73 | M_w per sigma_3, M_s = its dry M | M_w Table 2 | "
