@@ -12,11 +12,11 @@ set multiplot layout 1,3 title 'Agglomerate impact at v0 = 4 m/s against N (circ
 set xlabel 'spheres N'
 set logscale x
 set xrange [700:45000]
-set key top left
+set key bottom right
 sel(b, d, c) = (strcol('bonds') eq b && strcol('dist') eq d && column('ic') == 0) ? column(c) : 1/0
 rv = '#1b7837'; ir = '#d73027'
 set ylabel '({/Symbol s}_p / {/Symbol s}_c) / Eq. 15'
-set yrange [0.4:1.4]
+set yrange [0.4:2.1]
 plot 1 lc rgb 'gray' dt 2 notitle, \
      f using 'N':(sel('reversible', 'number', 's_rel')) with points pt 7 ps 1.3 lc rgb rv title 'reversible', \
      f using 'N':(sel('irreversible', 'number', 's_rel')) with points pt 6 ps 1.3 lc rgb ir title 'irreversible', \
@@ -24,7 +24,7 @@ plot 1 lc rgb 'gray' dt 2 notitle, \
      f using 'N':(sel('irreversible', 'volume', 's_rel')) with points pt 8 ps 1.3 lc rgb ir notitle
 unset key
 set ylabel 'D_{stop} / D_0 - Eq. 16'
-set yrange [-0.3:0.3]
+set yrange [-0.4:0.3]
 plot 0 lc rgb 'gray' dt 2 notitle, \
      f using 'N':(sel('reversible', 'number', 'D_diff')) with points pt 7 ps 1.3 lc rgb rv title 'reversible', \
      f using 'N':(sel('irreversible', 'number', 'D_diff')) with points pt 6 ps 1.3 lc rgb ir title 'irreversible', \
