@@ -12,10 +12,17 @@
 //                    [--vratio V/(d/2)^3] [--size-ratio dmax/dmin] [--phi phi_grow]
 //                    [--mu mu_contact] [--vpull m/s] [--vshear m/s] [--seed k]
 //                    [--dt-net f] [--relax s] [--grow-pressure Pa] [--max-strain g] [--plateau-from g]
-//                    [--gravity m/s^2] [--no-dry] [--out DIR]
+//                    [--gravity m/s^2] [--law soulie|exact] [--table FILE] [--no-dry] [--out DIR]
 //
 // --gravity g: gravity g along -z during the consolidation and shear of the shear route
 // (default 0: none); the tension route is always without gravity.
+// --law: the capillary law of the bonds, soulie (default: Soulie's fit, the seed's Eq. 1,
+// R2/R1 <= 4) or exact (the Young-Laplace bridge, tabulated over the box the
+// configuration needs, built once in seconds and cached in --table FILE, default
+// ${XDG_CACHE_HOME:-$HOME/.cache}/pendular/<name from the table's domain>; a file holding
+// another table is refused and left unchanged).
+// Besides kappa = f0/sqrt(R1 R2) (the seed's Eq. 2; sigma_th and c_th with s and s = 1)
+// every route reports kappa_h = f0/R_h and c_th_h with s_h = <d>^3/<d^3> (docs/theory.md).
 // --dt-net f: dt <= f * simulation::network_time_step() of the prepared sample (default
 // 0.7; 0: only the pair rule dt = 0.3 * critical step of the lightest pair).
 //
@@ -29,6 +36,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +59,22 @@ static void write_curve(const std::string& path, const tensile_scene::tensile_re
       f << ",,,";
     f << ',' << q.bonds << ',' << q.ruptures << '\n';
   }
+}
+
+// ${XDG_CACHE_HOME:-$HOME/.cache}/pendular/NAME, the directory created if missing; empty
+// (the table is then built for this run only) when there is no such place.
+static std::string cache_path(const std::string& name) {
+  namespace fs = std::filesystem;
+  fs::path base;
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;
+  else if (home && *home) base = fs::path(home) / ".cache";
+  else return {};
+  std::error_code ec;
+  fs::create_directories(base / "pendular", ec);
+  if (ec || !fs::is_directory(base / "pendular", ec)) return {};
+  return (base / "pendular" / name).string();
 }
 
 static void print_dt(const char* tag, const tensile_scene::tensile_result& r) {
@@ -107,7 +131,7 @@ int main(int argc, char** argv) {
   tensile_scene::tensile_config c;
   c.progress = print_progress;
   tensile_scene::shear_config sc;
-  std::string out = "tensile-cohesion", mode = "both";
+  std::string out = "tensile-cohesion", mode = "both", law = "soulie", table_file;
   std::size_t n_shear = 1000;
   std::vector<double> sigmas = {200, 400, 800};
   bool dry = true;
@@ -139,6 +163,8 @@ int main(int argc, char** argv) {
       else if (a == "--max-strain") sc.max_strain = x();
       else if (a == "--plateau-from") sc.plateau_from = x();
       else if (a == "--gravity") sc.gravity = x();
+      else if (a == "--law") law = v;
+      else if (a == "--table") table_file = v;
       else if (a == "--out") out = v;
       else { std::fprintf(stderr, "tensile_cohesion: unknown option %s\n", argv[i - 1]); return 64; }
     }
@@ -151,7 +177,33 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tensile_cohesion: --mode must be tension, shear or both, not '%s'\n", mode.c_str());
     return 64;
   }
+  if (law != "soulie" && law != "exact") {
+    std::fprintf(stderr, "tensile_cohesion: --law must be soulie or exact, not '%s'\n", law.c_str());
+    return 64;
+  }
+  c.law = law == "exact" ? tensile_scene::law_kind::exact : tensile_scene::law_kind::soulie;
   const bool do_t = mode != "shear", do_s = mode != "tension";
+  if (c.law == tensile_scene::law_kind::exact && c.gamma > 0) {
+    try {
+      const std::string path = table_file.empty() ? cache_path(tensile_scene::exact_table_name(c)) : table_file;
+      const auto d = tensile_scene::exact_table_domain(c);
+      const auto n = tensile_scene::exact_table_size(d);
+      const bool cached = !path.empty() && std::filesystem::exists(path);
+      const auto t0 = std::chrono::steady_clock::now();
+      c.table = tensile_scene::exact_table(c, path);
+      std::printf("capillary law: exact (Young-Laplace, tabulated: V/R1^3 in [%.2g, %.2g], R2/R1 <= %.2g, theta = %g, "
+                  "%dx%dx%dx%d nodes) %s %s (%.1f s)\n",
+                  d.v_min, d.v_max, d.r_max, d.theta_min, n.n_v, n.n_r, n.n_theta, n.n_gap,
+                  cached ? "loaded from" : (path.empty() ? "built, not cached" : "built, cached in"), path.c_str(),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    } catch (const invalid_parameter& e) {
+      std::fprintf(stderr, "tensile_cohesion: --law exact: %s\n", e.what());
+      return 64;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tensile_cohesion: --law exact: %s\n", e.what());
+      return 1;
+    }
+  }
   try {
     std::filesystem::create_directories(out);
     std::printf("tensile_cohesion: gamma = %g N/m, theta = %g, V_b/(d/2)^3 = %g, d in [%g, %g] mm, mode %s\n",
@@ -180,12 +232,15 @@ int main(int argc, char** argv) {
         write_curve(out + "/tensile_curve_dry.csv", d);
       }
       const double ratio = w.sigma_t / w.sigma_th, ratio1 = w.sigma_t / w.sigma_th_s1;
-      std::printf("theory: <d> = %.4g m, s = %.4f, kappa (Soulie) = %.4f N/m (2 pi gamma cos theta = %.4f)\n",
-                  w.mean_d, w.s, w.kappa, w.kappa_2pi);
+      std::printf("theory: <d> = %.4g m, s = %.4f, kappa (%s) = %.4f N/m (2 pi gamma cos theta = %.4f)\n",
+                  w.mean_d, w.s, law == "exact" ? "exact" : "Soulie", w.kappa, w.kappa_2pi);
       std::printf("theory: sigma_th (Eq. 6, s) = %.5g Pa, s = 1: %.5g Pa, Eq. 5 over the actual bonds: %.5g Pa\n",
                   w.sigma_th, w.sigma_th_s1, w.sigma_eq5);
       std::printf("ratio: sigma_t / sigma_th = %.3f (with s), %.3f (s = 1), sigma_t / Eq.5 = %.3f\n", ratio, ratio1,
                   w.sigma_t / w.sigma_eq5);
+      std::printf("theory (harmonic radius, docs/theory.md): s_h = %.4f, kappa_h = f0 / R_h = %.4f N/m, sigma_th_h = "
+                  "%.5g Pa; sigma_t / sigma_th_h = %.3f\n",
+                  w.s_h, w.kappa_h, w.sigma_th_h, w.sigma_t / w.sigma_th_h);
       std::printf("peak slab stress (Love-Weber, tension +): total %.4g Pa = contact %.4g + capillary at contact "
                   "bonds %.4g + capillary at gap bridges %.4g\n",
                   w.peak_total, w.peak_contact, w.peak_cap_contact, w.peak_cap_gap);
@@ -202,6 +257,8 @@ int main(int argc, char** argv) {
         << "\npeak_slab_cap_contact_bonds_Pa," << w.peak_cap_contact << "\npeak_slab_cap_gap_bonds_Pa,"
         << w.peak_cap_gap << "\nseconds_tension_wet," << w.seconds << '\n';
       if (dry) s << "sigma_t_dry_Pa," << d.sigma_t << "\nseconds_tension_dry," << d.seconds << '\n';
+      s << "s_h," << w.s_h << "\nkappa_h_N_per_m," << w.kappa_h << "\nsigma_th_h_Pa," << w.sigma_th_h
+        << "\nratio_sigma_t_sigma_th_h," << w.sigma_t / w.sigma_th_h << '\n';
       std::ofstream th(out + "/tensile_theory.dat");
       th << "# label sigma_Pa\n\"measured\" " << w.sigma_t << "\n\"Eq. 6 with s\" " << w.sigma_th
          << "\n\"Eq. 6, s = 1\" " << w.sigma_th_s1 << "\n\"Eq. 5, actual bonds\" " << w.sigma_eq5 << '\n';
@@ -216,9 +273,10 @@ int main(int argc, char** argv) {
       sh << "wet,sigma_n_target_Pa,strain,tau_Pa,sigma_n_Pa,H_m\n";
       std::ofstream yp(out + "/yield_points.csv");
       yp << "wet,sigma_n_target_Pa,sigma_n_Pa,tau_yield_Pa,tau_sd_Pa,tau_peak_Pa,phi,z,gap_fraction,sigma_th_Pa,"
-            "sigma_th_s1_Pa,inertial_number,sigma_n_peak_Pa,strain_peak,kappa_N_per_m,s,mean_d_m,gravity_m_s2,weight_Pa\n";
+            "sigma_th_s1_Pa,inertial_number,sigma_n_peak_Pa,strain_peak,kappa_N_per_m,s,mean_d_m,gravity_m_s2,weight_Pa,"
+            "kappa_h_N_per_m,s_h,sigma_th_h_Pa\n";
       std::vector<double> wsn, wtau, dsn, dtau, wpeak, dpeak, wsnp, dsnp;
-      double sth = 0, sth1 = 0;
+      double sth = 0, sth1 = 0, sthh = 0;
       for (int wet = 1; wet >= (dry ? 0 : 1); --wet) {
         auto cw = cs;
         if (!wet) cw.gamma = 0;
@@ -241,17 +299,19 @@ int main(int argc, char** argv) {
              << ',' << r.sample.phi << ',' << r.sample.z << ',' << r.sample.gap_fraction << ','
              << r.sample.sigma_th << ',' << r.sample.sigma_th_s1 << ',' << r.inertial_number << ','
              << r.sigma_n_peak << ',' << r.strain_peak << ',' << r.sample.kappa << ',' << r.sample.s << ','
-             << r.sample.mean_d << ',' << scc.gravity << ',' << r.weight << '\n';
+             << r.sample.mean_d << ',' << scc.gravity << ',' << r.weight << ',' << r.sample.kappa_h << ','
+             << r.sample.s_h << ',' << r.sample.sigma_th_h << '\n';
           (wet ? wsn : dsn).push_back(r.sigma_n);
           (wet ? wtau : dtau).push_back(r.tau_yield);
           (wet ? wpeak : dpeak).push_back(r.tau_peak);
           (wet ? wsnp : dsnp).push_back(r.sigma_n_peak);
-          if (wet) { sth += r.sample.sigma_th; sth1 += r.sample.sigma_th_s1; }
+          if (wet) { sth += r.sample.sigma_th; sth1 += r.sample.sigma_th_s1; sthh += r.sample.sigma_th_h; }
         }
       }
       if (sigmas.size() >= 2) {
         sth /= double(sigmas.size());
         sth1 /= double(sigmas.size());
+        sthh /= double(sigmas.size());
         const auto yw = tensile_scene::fit_yield_line(wsn, wtau);
         const double cth = yw.mu * sth, cth1 = yw.mu * sth1;
         std::printf("yield line (wet): tau = %.4f sigma_n + %.4g Pa; sigma_t = c / mu = %.4g Pa\n", yw.mu, yw.c,
@@ -269,6 +329,11 @@ int main(int argc, char** argv) {
         s << "mu_wet_peak," << ywp.mu << "\nc_peak_Pa," << ywp.c << "\nc_th_peak_Pa," << ywp.mu * sth
           << "\nc_th_peak_s1_Pa," << ywp.mu * sth1 << "\nratio_c_peak_c_th_peak_mu," << ywp.c / (ywp.mu * sth)
           << "\nratio_c_peak_c_th_peak_mu_s1," << ywp.c / (ywp.mu * sth1) << '\n';
+        std::printf("harmonic radius (docs/theory.md): c / (mu sigma_th_h) = %.3f (late line), %.3f (peak line); "
+                    "mean sigma_th_h = %.4g Pa\n",
+                    yw.c / (yw.mu * sthh), ywp.c / (ywp.mu * sthh), sthh);
+        s << "sigma_th_h_shear_mean_Pa," << sthh << "\nratio_c_c_th_h," << yw.c / (yw.mu * sthh)
+          << "\nratio_c_peak_c_th_peak_mu_h," << ywp.c / (ywp.mu * sthh) << '\n';
         std::ofstream yl(out + "/yield_lines.gp");
         yl << "mu_w = " << yw.mu << "\nc_w = " << yw.c << "\nc_th = " << cth << "\nc_th1 = " << cth1 << '\n';
         yl << "mu_wp = " << ywp.mu << "\nc_wp = " << ywp.c << "\nc_thp = " << ywp.mu * sth << "\nc_thp1 = " << ywp.mu * sth1

@@ -45,6 +45,14 @@
 //   along -z on every sphere from the bond attribution on (consolidation and shear; the
 //   growth of step 1 stays without it); the plates' own weight is taken out of their
 //   forces, and sigma_n is the mean of the two plates (the stress at mid-height).
+// Capillary law (tensile_config::law): Soulie's fit (the seed's Eq. 1; refuses
+//   R2/R1 > 4 and V/R2^3 > 1e-2, its fitted range) or the exact Young-Laplace bridge at
+//   constant volume, tabulated (force/capillary/tabulated.hpp) over a box that
+//   exact_table_domain() chooses from the configuration's radii and bridge volume.
+//   Per bond the scene reports kappa = f0 / sqrt(R1 R2) (the seed's Eq. 2, sigma_th with
+//   s and s = 1) and kappa_h = f0 / R_h, R_h = 2 R1 R2 / (R1 + R2), with the harmonic
+//   factor s_h = <d>^3 / <d^3> (sigma_th_h; docs/theory.md, not in the seed): the exact
+//   contact force follows R_h (Derjaguin), not sqrt(R1 R2), at wide size ratios.
 // Validity: quasi-static pulling (v_pull H / (d sqrt(kn/m)) << 1, reported as the
 //   inertial ratio), pendular bridges (Soulie's fit: V/R^3 <~ 1e-2), theta <~ 50 deg.
 // Sign: the library's force convention (force/conventions.hpp); stresses here are
@@ -59,7 +67,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <memory>
 #include <random>
 #include <span>
 #include <type_traits>
@@ -69,6 +79,7 @@
 #include <pendular/core/math.hpp>
 #include <pendular/core/validate.hpp>
 #include <pendular/force/capillary/soulie.hpp>
+#include <pendular/force/capillary/tabulated.hpp>
 #include <pendular/force/contact/linear.hpp>
 #include <pendular/homogenize/stress.hpp>
 #include <pendular/theory/cohesion.hpp>
@@ -95,6 +106,9 @@ struct tensile_progress {
   double sigma_n = 0, strain = 0, max_strain = 0, tau = 0;  // shear: target [Pa], strain, its end, tau [Pa]
 };
 
+
+// The capillary law of the wet bonds (see the header comment).
+enum class law_kind : unsigned char { soulie, exact };
 
 struct tensile_config {
   std::size_t n = 2000;           // spheres
@@ -125,6 +139,9 @@ struct tensile_config {
   std::size_t record_every = 100; // steps between loading-curve points
   std::size_t homog_every = 5;    // Love-Weber slab stress every this many points
   unsigned seed = 1;
+  law_kind law = law_kind::soulie;  // capillary law of the wet bonds
+  // law_kind::exact: the table (exact_table()); empty: built for each run (seconds)
+  std::shared_ptr<const force::capillary_table> table;
   std::function<void(const tensile_progress&)> progress;  // empty: silent
 };
 
@@ -145,6 +162,7 @@ struct tensile_result {
   double L = 0, H0 = 0, area = 0;
   double phi = 0, z = 0, gap_fraction = 0;   // z: bonds per sphere; gap bonds / all bonds
   double mean_d = 0, s = 1, kappa = 0, kappa_2pi = 0, V_b = 0, s_rup = 0;
+  double s_h = 1, kappa_h = 0;               // <d>^3/<d^3>; f0 / R_h, mean over the slab's bonds
   double dt = 0, inertial_ratio = 0;         // dt: the step used (the last one, if lowered)
   double dt_pair = 0;                        // dt_fraction * critical step of the lightest pair
   double dt_net_prepared = 0;                // network_time_step() after prepare()
@@ -155,6 +173,7 @@ struct tensile_result {
   double sigma_initial = 0;                  // residual plate stress after relaxation
   // theory
   double sigma_th = 0, sigma_th_s1 = 0;      // Eq. 6 with s and with s = 1
+  double sigma_th_h = 0;                     // Eq. 6 with kappa_h and s_h (docs/theory.md)
   double sigma_eq5 = 0;                      // Eq. 5 summed over the slab's actual bonds
   // measurement
   double sigma_t = 0, disp_peak = 0, strain_peak = 0;
@@ -184,6 +203,18 @@ using dry_model = model<lsd, friction<double>, no_capillary, no_viscous, no_grav
 // the shear route under gravity (shear_config::gravity > 0)
 using wet_model_g = model<lsd, friction<double>, capillary<force::soulie<double>>, no_viscous, gravity<double>>;
 using dry_model_g = model<lsd, friction<double>, no_capillary, no_viscous, gravity<double>>;
+// the exact law (law_kind::exact)
+using exact_law = force::tabulated<double>;
+using wet_model_x = model<lsd, friction<double>, capillary<exact_law>, no_viscous, no_gravity>;
+using wet_model_xg = model<lsd, friction<double>, capillary<exact_law>, no_viscous, gravity<double>>;
+// a bridge formed by films short of liquid holds down to this fraction of V_b (wet/capillary.hpp)
+inline constexpr double min_bridge_fraction = 0.01;
+
+// x rounded to two significant digits, down or up.
+inline double round2(double x, bool up) {
+  const double e = std::pow(10.0, std::floor(std::log10(x)) - 1);
+  return (up ? std::ceil(x / e * (1 - 1e-12)) : std::floor(x / e * (1 + 1e-12))) * e;
+}
 
 // Step 1: a dense periodic packing of the final radii; returns positions (3 per sphere).
 inline std::vector<double> grow_packing(const tensile_config& c, const std::vector<double>& R, double& L,
@@ -317,6 +348,68 @@ inline detail::lsd contact_law(const tensile_config& c) {
   return detail::lsd(c.kn, c.kt_ratio * c.kn, force::damping_kind::restitution, c.restitution, c.restitution);
 }
 
+// The exact law's table for a configuration: V/R1^3 (R1 the smaller radius) over every
+// pair of radii in [d_min/2, d_max/2] and every bridge volume from min_bridge_fraction V_b
+// to V_b, R2/R1 up to d_max/d_min (at least 1.5), the angle theta alone; the bounds are
+// rounded outward to two significant digits, so every seed of a configuration shares one
+// table. Refuses (invalid_parameter naming the option) a configuration whose bridges
+// leave V/R1^3 in [1e-7, 0.1] (pendular bridges the exact solver resolves) or theta
+// outside [0, 1.4] rad.
+inline force::table_domain exact_table_domain(const tensile_config& c) {
+  check_config(c);
+  validate::in_range("theta", c.theta, 0.0, 1.4, true);
+  const double d_min = 2.0 * c.d_mean / (1.0 + c.size_ratio), d_max = c.size_ratio * d_min;
+  const double Vb = c.v_ratio * std::pow(c.d_mean / 2, 3);
+  const double v_hi = Vb / std::pow(d_min / 2, 3), v_lo = detail::min_bridge_fraction * Vb / std::pow(d_max / 2, 3);
+  char buf[200];
+  if (v_hi > 0.1) {
+    std::snprintf(buf, sizeof buf,
+                  "a bridge volume with V_b/R_min^3 <= 0.1 for the exact law (here %.3g: the smallest spheres, "
+                  "d_min = %.3g m, are not in the pendular range)", v_hi, d_min);
+    throw invalid_parameter("vratio", c.v_ratio, buf);
+  }
+  if (v_lo < 1e-7) {
+    std::snprintf(buf, sizeof buf,
+                  "a bridge volume with %g V_b/R_max^3 >= 1e-7 for the exact law (here %.3g)",
+                  detail::min_bridge_fraction, v_lo);
+    throw invalid_parameter("vratio", c.v_ratio, buf);
+  }
+  force::table_domain d;
+  d.v_min = detail::round2(v_lo, false);
+  d.v_max = std::min(0.1, detail::round2(v_hi, true));
+  d.r_max = std::max(1.5, detail::round2(c.size_ratio, true));
+  d.theta_min = d.theta_max = c.theta;
+  return d;
+}
+// Its size: about 3 volume nodes per decade, size-ratio nodes 0.1 apart in R1/R2, one
+// angle (two equal nodes), the law's gap resolution.
+inline force::table_size exact_table_size(const force::table_domain& d) {
+  force::table_size n;
+  n.n_v = std::max(5, int(std::ceil(3 * std::log10(d.v_max / d.v_min))) + 1);
+  n.n_r = std::max(3, int(std::ceil((1 - 1 / d.r_max) / 0.1)) + 1);
+  n.n_theta = 2;
+  n.n_gap = detail::exact_law::gap_intervals;
+  return n;
+}
+// The table of exact_table_domain(c): loaded from path if it holds that table, else built
+// (seconds) and saved there (force::capillary_table::load_or_build: a file that holds
+// another table or fails a check is refused and left as it is). path empty: built, not saved.
+inline std::shared_ptr<const force::capillary_table> exact_table(const tensile_config& c, const std::string& path) {
+  const auto d = exact_table_domain(c);
+  const auto n = exact_table_size(d);
+  return std::make_shared<const force::capillary_table>(path.empty() ? force::capillary_table::build(d, n)
+                                                                     : force::capillary_table::load_or_build(path, d, n));
+}
+// A file name for that table (the domain and size in the name).
+inline std::string exact_table_name(const tensile_config& c) {
+  const auto d = exact_table_domain(c);
+  const auto n = exact_table_size(d);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "capillary-table-v%.2g-%.2g-r%.2g-theta%.6g-%dx%dx%dx%d.bin", d.v_min, d.v_max,
+                d.r_max, d.theta_min, n.n_v, n.n_r, n.n_theta, n.n_gap);
+  return buf;
+}
+
 // Step 1. Diameters uniform by number on [d_min, d_max] with mean d_mean.
 inline packing make_packing(const tensile_config& c) {
   check_config(c);
@@ -440,7 +533,16 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
   const auto mom = theory::sample_moments<double>(std::span<const double>(pk.D));
   res.mean_d = mom.m_one;
   res.s = theory::polydispersity_factor(mom);
+  res.s_h = theory::polydispersity_factor_harmonic(mom);
   const bool wet = c.gamma > 0;
+  const bool exact = c.law == law_kind::exact;
+  std::shared_ptr<const force::capillary_table> table;
+  if (wet && exact) table = c.table ? c.table : exact_table(c, "");
+  // f0 of a bond under the exact law (contact value of the tabulated law)
+  const auto exact_f0 = [&](double R1, double R2, double V) {
+    const exact_law law(c.gamma, c.theta, table);
+    return -law(law.pair(R1, R2, V), 0.0);
+  };
   const double Vb = c.v_ratio * std::pow(c.d_mean / 2, 3);
   res.V_b = Vb;
   res.s_rup = wet ? (1 + 0.5 * c.theta) * std::cbrt(Vb) : 0.0;
@@ -514,7 +616,7 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
     res.phi = vsol / S.Vslab;
     {
       std::size_t ends = 0, nb = 0, ngap = 0;
-      double ksum = 0, eq5 = 0;
+      double ksum = 0, khsum = 0, eq5 = 0;
       for (const auto& r : sim.interactions()) {
         if (r.kind == interaction_kind::contact) continue;
         const int e = S.in_slab[r.i] + S.in_slab[r.j];
@@ -523,14 +625,17 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
         ++nb;
         if (r.kind == interaction_kind::bridge) ++ngap;
         const double R1 = p.R[r.i], R2 = p.R[r.j];
-        const double kap = soulie_kappa(c.gamma, c.theta, r.volume, std::max(R1, R2));
+        const double kap = exact && wet ? exact_f0(R1, R2, r.volume) / std::sqrt(R1 * R2)
+                                 : soulie_kappa(c.gamma, c.theta, r.volume, std::max(R1, R2));
         ksum += kap;
+        khsum += kap * std::sqrt(R1 * R2) * (R1 + R2) / (2 * R1 * R2);  // f0 / R_h
         const double l = std::sqrt(r.branch[0] * r.branch[0] + r.branch[1] * r.branch[1] + r.branch[2] * r.branch[2]);
         eq5 += 0.5 * double(e) * kap * std::sqrt(R1 * R2) * l;  // half weight for a bond leaving the slab
       }
       res.z = res.n_slab ? double(ends) / double(res.n_slab) : 0.0;
       res.gap_fraction = nb ? double(ngap) / double(nb) : 0.0;
       res.kappa = nb ? ksum / double(nb) : 0.0;
+      res.kappa_h = nb ? khsum / double(nb) : 0.0;
       res.bonds_start = sim.bridge_count();
       res.sigma_eq5 = 0.5 * eq5 / S.Vslab;  // Eq. 5: (n_w / 2) <f0 l> over the slab's bonds
     }
@@ -538,6 +643,7 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
     if (wet && res.z > 0) {
       res.sigma_th = theory::tensile_strength<double>(res.kappa, res.phi, res.z, res.mean_d, res.s);
       res.sigma_th_s1 = theory::tensile_strength<double>(res.kappa, res.phi, res.z, res.mean_d, 1.0);
+      res.sigma_th_h = theory::tensile_strength<double>(res.kappa_h, res.phi, res.z, res.mean_d, res.s_h);
     }
     fn(S);
     S.recheck(true);
@@ -560,8 +666,22 @@ void with_sample(const tensile_config& c, const packing& pk, double sigma_n, ten
     return capillary<force::soulie<double>>(force::soulie<double>(c.gamma, c.theta), Vb,
                                             bond_creation::at_preparation, reformation::reversible);
   };
+  const auto cap_x = [&] {
+    return capillary<exact_law>(exact_law(c.gamma, c.theta, table), Vb, bond_creation::at_preparation,
+                                reformation::reversible, detail::min_bridge_fraction);
+  };
   // g = 0 keeps the gravity-free model types: the same arithmetic as before gravity existed
-  if (wet && g > 0) {
+  if (wet && exact && g > 0) {
+    wet_model_xg m(contact_law(c), friction<double>(c.mu), cap_x(), gravity<double>(0, 0, -g));
+    simulation<wet_model_xg> sim(m, b, dt_prepare, skin);
+    for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho, 10 * Vb);
+    stage(sim);
+  } else if (wet && exact) {
+    wet_model_x m(contact_law(c), friction<double>(c.mu), cap_x());
+    simulation<wet_model_x> sim(m, b, dt_prepare, skin);
+    for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho, 10 * Vb);
+    stage(sim);
+  } else if (wet && g > 0) {
     wet_model_g m(contact_law(c), friction<double>(c.mu), cap(), gravity<double>(0, 0, -g));
     simulation<wet_model_g> sim(m, b, dt_prepare, skin);
     for (std::size_t i = 0; i < N; ++i) sim.add_sphere(&pk.P[3 * i], v0, pk.D[i] / 2, c.rho, 10 * Vb);

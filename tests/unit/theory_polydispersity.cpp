@@ -205,3 +205,49 @@ TEST_CASE("out-of-domain input is rejected with a named error") {
   CHECK(name_of([] { th::polydispersity_factor_gamma(-1.0); }) == "shape");
   CHECK(name_of([] { th::polydispersity_factor(th::size_moments<double>{1, 1, 1, 0}); }) == "size_moments.m_three");
 }
+
+// The harmonic-radius factor s_h = <d>^3 / <d^3> (docs/theory.md; not in [CoulombCohesion]).
+TEST_CASE("harmonic-radius factor s_h: monodisperse 1, uniform by hand, lognormal, bounds") {
+  // one size: 1 by every route
+  const std::vector<double> mono(500, 3e-4);
+  CHECK(th::polydispersity_factor_harmonic<double>(mono) == pendular_test::approx(1.0).epsilon(1e-14));
+  CHECK(th::polydispersity_factor_harmonic_uniform(2e-3, 2e-3) == pendular_test::approx(1.0).epsilon(1e-15));
+  // uniform on [a, b] by hand: <d> = (a + b)/2, <d^3> = (a + b)(a^2 + b^2)/4, so
+  // s_h = (a + b)^2 / (2 (a^2 + b^2)); [0, 1]: (1/8) / (1/4) = 1/2; [1, 3]: 16/20 = 0.8;
+  // size ratio 10, [1, 10]: 121/202.
+  CHECK(th::polydispersity_factor_harmonic_uniform(0.0, 1.0) == pendular_test::approx(0.5).epsilon(1e-15));
+  CHECK(th::polydispersity_factor_harmonic_uniform(1.0, 3.0) == pendular_test::approx(0.8).epsilon(1e-15));
+  CHECK(th::polydispersity_factor_harmonic_uniform(1e-4, 1e-3) == pendular_test::approx(121.0 / 202.0).epsilon(1e-14));
+  // the textbook moments (independent of the library's moment code)
+  for (double x : {0.0, 0.1, 0.25, 0.5, 0.9}) {
+    const double a = x, b = 1.0;
+    const double hand = std::pow(uniform_moment(a, b, 1), 3) / uniform_moment(a, b, 3);
+    CHECK(th::polydispersity_factor_harmonic_uniform(a, b) == pendular_test::approx(hand).epsilon(1e-13));
+    CHECK(th::polydispersity_factor_harmonic(th::uniform_moments(a, b)) == pendular_test::approx(hand).epsilon(1e-12));
+  }
+  // a large uniform sample (fixed seed) against the closed form: relative sampling error
+  // of <d>^3/<d^3> at 2e6 draws is ~1e-3 at most
+  const auto d = draw(std::uniform_real_distribution<double>(1e-4, 1e-3), 2000000, 11);
+  CHECK(th::polydispersity_factor_harmonic<double>(d) == pendular_test::approx(121.0 / 202.0).epsilon(3e-3));
+  // lognormal: <d^k> = exp(k mu + k^2 sigma^2 / 2) gives exp(3 mu + 3 sigma^2 / 2 - 3 mu - 9 sigma^2 / 2)
+  CHECK(th::polydispersity_factor_harmonic(th::lognormal_moments(-6.0, 0.4)) ==
+        pendular_test::approx(std::exp(-3 * 0.16)).epsilon(1e-13));
+  // bounds: 0 < s_h <= s <= 1 (Cauchy-Schwarz <d>^2 <= <d^(1/2)><d^(3/2)>; Lyapunov) on
+  // bidisperse, uniform and skewed samples; s_h -> 1/2 as d_min -> 0 (uniform)
+  const std::vector<double> bi = {1e-4, 1e-4, 1e-4, 5e-4};
+  for (const auto& sample : {bi, d, draw(std::lognormal_distribution<double>(0.0, 0.8), 100000, 5)}) {
+    const double sh = th::polydispersity_factor_harmonic<double>(sample), s = th::polydispersity_factor<double>(sample);
+    CHECK(sh > 0);
+    CHECK(sh <= s * (1 + 1e-14));
+    CHECK(s <= 1 + 1e-14);
+  }
+  for (double x : {1e-2, 1e-4, 1e-8}) {
+    const double sh = th::polydispersity_factor_harmonic_uniform(x, 1.0);
+    CHECK(sh > 0.5);
+    CHECK(sh - 0.5 < 2 * x);
+    CHECK(sh <= th::polydispersity_factor_uniform(x, 1.0));
+  }
+  CHECK_THROWS_AS(th::polydispersity_factor_harmonic_uniform(2.0, 1.0), invalid_parameter);
+  CHECK_THROWS_AS(th::polydispersity_factor_harmonic_uniform(0.0, 0.0), invalid_parameter);
+  CHECK_THROWS_AS(th::polydispersity_factor_harmonic(th::size_moments<double>{1, 0, 1, 1}), invalid_parameter);
+}

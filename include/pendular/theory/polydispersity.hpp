@@ -27,6 +27,10 @@
 //   Weibull / Rosin-Rammler (scale l, shape n): <d^k> = l^k Gamma(1 + k/n)
 //   gamma (shape k0, scale th):  <d^k> = th^k Gamma(k0 + k) / Gamma(k0)
 //
+// Harmonic-radius variant (not in [CoulombCohesion]; docs/theory.md):
+//   s_h = <d>^3 / <d^3>   (polydispersity_factor_harmonic), for f0 = kappa_h R_h;
+//   uniform on [a, b]: s_h = (1 + x)^2 / (2 (1 + x^2)), x = a/b; lognormal exp(-3 sigma^2).
+//
 // Sign: none (s is a positive, dimensionless ratio).
 // Domain: diameters > 0 and finite; every function throws
 // pendular::invalid_parameter (core/error.hpp) on input outside its domain.
@@ -144,6 +148,31 @@ T polydispersity_factor(std::span<const T> diameters) {
 template <class T>
 T polydispersity_factor(std::span<const T> diameters, std::span<const T> weights) {
   return polydispersity_factor(sample_moments(diameters, weights));
+}
+
+// The harmonic-radius factor s_h = <d>^3 / <d^3> (NOT in [CoulombCohesion]; derived in
+// docs/theory.md): Eq. 6 with f0 = kappa_h R_h, R_h = 2 R1 R2 / (R1 + R2) (Derjaguin's
+// form of the contact force, which the exact bridge follows at wide size ratios) in
+// place of f0 = kappa sqrt(R1 R2). Uncorrelated radii give <(R1 + R2) R_h> = 2 <R>^2.
+// 0 < s_h <= s <= 1: <d>^2 <= <d^(1/2)> <d^(3/2)> (Cauchy-Schwarz).
+template <class T>
+T polydispersity_factor_harmonic(const size_moments<T>& m) {
+  validate::positive("size_moments.m_one", m.m_one);
+  validate::positive("size_moments.m_three", m.m_three);
+  return m.m_one * m.m_one * m.m_one / m.m_three;
+}
+template <class T>
+T polydispersity_factor_harmonic(std::span<const T> diameters) {
+  return polydispersity_factor_harmonic(sample_moments(diameters));
+}
+// Uniform by number on [d_min, d_max]: s_h = (1 + x)^2 / (2 (1 + x^2)), x = d_min/d_max
+// (1/2 at x = 0, 1 at x = 1).
+template <class T>
+T polydispersity_factor_harmonic_uniform(T d_min, std::type_identity_t<T> d_max) {
+  validate::positive("d_max", d_max);
+  validate::in_range("d_min", d_min, T(0), d_max, true);
+  const T x = d_min / d_max;
+  return (T(1) + x) * (T(1) + x) / (T(2) * (T(1) + x * x));
 }
 
 // Moments of the truncated power law p(d) ~ d^(-alpha) on [d_min, d_max]
