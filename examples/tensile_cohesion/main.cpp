@@ -11,7 +11,8 @@
 //                    [--sigma-n a,b,c (Pa)] [--gamma N/m] [--theta rad]
 //                    [--vratio V/(d/2)^3] [--size-ratio dmax/dmin] [--phi phi_grow]
 //                    [--mu mu_contact] [--vpull m/s] [--vshear m/s] [--seed k]
-//                    [--dt-net f] [--relax s] [--grow-pressure Pa] [--max-strain g] [--plateau-from g]
+//                    [--dt-net f] [--relax s] [--grow-pressure Pa] [--grow-steps N] [--max-strain g]
+//                    [--plateau-from g]
 //                    [--gravity m/s^2] [--law soulie|exact] [--table FILE] [--no-dry] [--out DIR]
 //
 // --gravity g: gravity g along -z during the consolidation and shear of the shear route
@@ -23,6 +24,11 @@
 // another table is refused and left unchanged).
 // Besides kappa = f0/sqrt(R1 R2) (the seed's Eq. 2; sigma_th and c_th with s and s = 1)
 // every route reports kappa_h = f0/R_h and c_th_h with s_h = <d>^3/<d^3> (docs/theory.md).
+// --grow-steps N: steps of the dry growth (default 20000). Wide size ratios need more: the
+// growth quenches the velocities every 10 steps, so the heavy spheres barely rearrange and
+// the packing jams early, and the pressure relief then leaves it loose (size ratio 10:
+// solid fraction 0.53 after the relief with 20000 steps, 0.60 with 300000; size ratio 4:
+// 0.62 with 20000).
 // --dt-net f: dt <= f * simulation::network_time_step() of the prepared sample (default
 // 0.7; 0: only the pair rule dt = 0.3 * critical step of the lightest pair).
 //
@@ -160,6 +166,7 @@ int main(int argc, char** argv) {
       else if (a == "--dt-net") c.dt_network_fraction = x();
       else if (a == "--relax") c.relax_time = x();
       else if (a == "--grow-pressure") c.grow_pressure = x();
+      else if (a == "--grow-steps") c.grow_steps = text::option_integer<std::size_t>(a, v, 10);
       else if (a == "--max-strain") sc.max_strain = x();
       else if (a == "--plateau-from") sc.plateau_from = x();
       else if (a == "--gravity") sc.gravity = x();

@@ -29,11 +29,16 @@ commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
 stop_at=$(study_deadline)
 
 # name mode size_ratio seed V_b/(<d>/2)^3 gravity_m_s2 dry(yes: the dry runs too)
+#      [law(soulie, the default, or exact) [grow_steps(- : the default 20000)]]
 # (tension: the packing of the shear configuration of that seed, pulled apart
 # without gravity, for c = mu sigma_t)
 # Soulie's fit (R2/R1 <= 4, V/R2^3 <= 1e-2 for the pair of the two smallest spheres)
 # bounds the grid: V_b = 5e-4 (<d>/2)^3 at every size ratio (V/R2^3 = 7.8e-3 for the
 # smallest pair at size ratio 4); size ratio 10 is outside the fit (see the docs page).
+# The exact law (tabulated Young-Laplace, --law exact) covers size ratio 10; its runs
+# (names with x) repeat size ratios 1 and 4 for the cross-check against Soulie. At size
+# ratio 10 the default growth leaves a loose packing (solid fraction 0.53 after the
+# pressure relief): its runs grow with 300000 steps (0.60).
 # Ordered so that a study stopped early has every kind of configuration for seed 1.
 configs="
 r2-s1        shear   2      1      5e-4   9.81   yes
@@ -72,8 +77,14 @@ v1e-4-s5     shear   2      5      1e-4   9.81   no
 v2.5e-3-s5   shear   2      5      2.5e-3 9.81   no
 v1e-5-s4     shear   2      4      1e-5   9.81   no
 v1e-5-s5     shear   2      5      1e-5   9.81   no
+r10x-s1      shear   10     1      5e-4   9.81   no     exact  300000
+r10x-s2      shear   10     2      5e-4   9.81   no     exact  300000
+r4x-s1       shear   4      1      5e-4   9.81   no     exact  -
+r1x-s1       shear   1      1      5e-4   9.81   no     exact  -
+r10x-s3      shear   10     3      5e-4   9.81   no     exact  300000
+r4x-s2       shear   4      2      5e-4   9.81   no     exact  -
 "
-echo "$configs" | while read -r name mode ratio seed vr g dry; do
+echo "$configs" | while read -r name mode ratio seed vr g dry law grow; do
   [ -z "$name" ] && continue
   study_skip "$name" "$stop_at" && continue
   [ -f "$out/$name.txt" ] && { echo "skip $name (done)"; continue; }
@@ -86,6 +97,8 @@ echo "$configs" | while read -r name mode ratio seed vr g dry; do
     args=(--mode tension --n "$n" --size-ratio "$ratio" --seed "$seed" --vratio "$vr")
   fi
   [ "$dry" = yes ] || args+=(--no-dry)
+  [ -n "$law" ] && [ "$law" != soulie ] && args+=(--law "$law")
+  [ -n "$grow" ] && [ "$grow" != - ] && args+=(--grow-steps "$grow")
   cmd="tensile_cohesion ${args[*]} --out DIR"
   echo "run $name: $cmd"
   /usr/bin/time -f "%e %U" -o "$tmp/time" nice -n "${NICE:-10}" "$bin" "${args[@]}" --out "$tmp" \

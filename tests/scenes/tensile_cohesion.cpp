@@ -20,6 +20,7 @@
 //   * a dry packing carries no tension: sigma_t(dry) < 5 % of sigma_t(wet);
 //   * the split by bond kind adds up and contact bonds carry more tension than gap
 //     bridges (seed 000's microstructure point);
+//   * --law exact: against Soulie at size ratio 2 and its kappa_h at size ratio 10 (below);
 //   * gravity on the shear route: the plates' normal stresses differ by the weight of
 //     the spheres between them (from their masses), and a bad gravity is refused;
 //   * the shear route, seed 000's definition of c (docs/examples/tensile-cohesion.md):
@@ -177,4 +178,67 @@ TEST_CASE("tensile_cohesion: shear under gravity, the plates differ by the sampl
   CHECK_THROWS_AS(tensile_scene::run_shear(c, pk, bad), invalid_parameter);
   bad.gravity = 2000;
   CHECK_THROWS_AS(tensile_scene::check_shear_config(bad), invalid_parameter);
+}
+
+// --law exact: the tabulated Young-Laplace bridge in place of Soulie's fit.
+//  * size ratio 2 (inside Soulie's range), the seed-1 packing of the cases above: every
+//    force of the model scales with the capillary force at contact (the gamma case
+//    above), so sigma_t(exact) / sigma_t(Soulie) must equal the ratio of the two laws'
+//    kappa = f0/sqrt(R1 R2), each averaged over the same bonds, to the scatter of that
+//    scaling. Seeds 1-5 gave 1.015, 1.022, 1.014, 1.015, 0.994 (sd 0.010, kappa ratio
+//    1.040-1.044): 1 +- 0.05 is allowed. The two laws' kappa (Soulie's fit against the
+//    exact solver, independent routes) must agree within 8 % (Soulie's fit error there).
+//  * size ratio 10 (Soulie refuses it): the exact contact force tends to Derjaguin's
+//    2 pi gamma R_h, R_h = 2 R1 R2/(R1 + R2), as V -> 0 and lies a few per cent below it
+//    at the packing's volumes (tools/pendular-bridge: 0.935-0.965 for V/R1^3 of 5e-4 to
+//    5e-3 at R2/R1 = 1-10); so kappa_h = f0/R_h over the bonds lies in
+//    [0.9, 1] 2 pi gamma at both size ratios and within 3 % between them, while
+//    kappa = f0/sqrt(R1 R2) at size ratio 10 is lower than kappa_h (sqrt(R1 R2) > R_h for
+//    any unequal pair; by > 1 % over the bonds of this sample).
+//  * the table refuses a bridge volume outside the pendular range it covers.
+TEST_CASE("tensile_cohesion: --law exact against Soulie (size ratio 2) and at size ratio 10") {
+  auto cx = small(1);
+  cx.law = tensile_scene::law_kind::exact;
+  cx.table = tensile_scene::exact_table(cx, "");
+  const auto& ws = wet1();
+  const auto wx = tensile_scene::run_tensile(cx, packing1());
+  const double kr = wx.kappa / ws.kappa, sr = wx.sigma_t / ws.sigma_t;
+  MESSAGE("size ratio 2: kappa exact " << wx.kappa << ", Soulie " << ws.kappa << " N/m; sigma_t exact " << wx.sigma_t
+                                       << ", Soulie " << ws.sigma_t << " Pa; (sigma_t ratio) / (kappa ratio) = " << sr / kr
+                                       << "; kappa_h / 2 pi gamma = " << wx.kappa_h / wx.kappa_2pi);
+  CHECK(kr == pendular_test::approx(1.0).epsilon(0.08));
+  CHECK(sr / kr == pendular_test::approx(1.0).epsilon(0.05));
+  CHECK(wx.kappa_h > 0.9 * wx.kappa_2pi);
+  CHECK(wx.kappa_h < wx.kappa_2pi);
+  CHECK(wx.s_h == pendular_test::approx(theory::polydispersity_factor_harmonic_uniform(1.0, 2.0)).epsilon(0.02));
+  CHECK(wx.sigma_th_h == pendular_test::approx(3 / (4 * math::pi<double>) * wx.s_h * wx.kappa_h * wx.phi * wx.z / wx.mean_d).epsilon(1e-12));
+
+  // size ratio 10: the bonds at the start of the pull (short relaxation and pull)
+  auto c10 = small(1);
+  c10.size_ratio = 10;
+  c10.v_ratio = 5e-4;  // the study's bridge volume (V_b / R_min^3 = 0.083, inside the table's range)
+  c10.relax_time = 0.01;
+  c10.max_disp = 1e-6;
+  c10.homog_every = 100;
+  auto s10 = c10;
+  const auto pk10 = tensile_scene::make_packing(c10);
+  CHECK_THROWS_AS(tensile_scene::run_tensile(s10, pk10), invalid_parameter);  // Soulie: R2/R1 <= 4
+  c10.law = tensile_scene::law_kind::exact;
+  c10.table = tensile_scene::exact_table(c10, "");
+  const auto w10 = tensile_scene::run_tensile(c10, pk10);
+  MESSAGE("size ratio 10: kappa = " << w10.kappa << " N/m, kappa_h = " << w10.kappa_h << " N/m, 2 pi gamma = "
+                                    << w10.kappa_2pi << ", z = " << w10.z << ", gap fraction " << w10.gap_fraction
+                                    << ", s = " << w10.s << ", s_h = " << w10.s_h);
+  REQUIRE(w10.z > 0);
+  CHECK(w10.kappa_h > 0.9 * w10.kappa_2pi);
+  CHECK(w10.kappa_h < w10.kappa_2pi);
+  CHECK(w10.kappa_h == pendular_test::approx(wx.kappa_h).epsilon(0.03));
+  CHECK(w10.kappa < 0.99 * w10.kappa_h);
+  CHECK(w10.s_h < w10.s);
+
+  auto bad = c10;
+  bad.v_ratio = 1e-3;  // V_b / R_min^3 = 1e-3 (11/2)^3 = 0.166 > 0.1
+  CHECK_THROWS_AS(tensile_scene::exact_table_domain(bad), invalid_parameter);
+  bad.v_ratio = 1e-9;  // 0.01 V_b / R_max^3 below 1e-7
+  CHECK_THROWS_AS(tensile_scene::exact_table_domain(bad), invalid_parameter);
 }
