@@ -83,6 +83,9 @@ r4x-s1       shear   4      1      5e-4   9.81   no     exact  -
 r1x-s1       shear   1      1      5e-4   9.81   no     exact  -
 r10x-s3      shear   10     3      5e-4   9.81   no     exact  300000
 r4x-s2       shear   4      2      5e-4   9.81   no     exact  -
+r10x-s4      shear   10     4      5e-4   9.81   no     exact  300000
+r10x-s5      shear   10     5      5e-4   9.81   no     exact  300000
+r1x-s2       shear   1      2      5e-4   9.81   no     exact  -
 "
 echo "$configs" | while read -r name mode ratio seed vr g dry law grow; do
   [ -z "$name" ] && continue

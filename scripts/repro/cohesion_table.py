@@ -9,17 +9,22 @@ PREFIX_water.dat (one line per gravity-on shear run at size ratio 2) for
 docs/plots/cohesion_study.gp. Reads every
 finished configuration (<name>.txt with its .summary.csv, .yield.csv, .cmd) and prints,
 per group of configurations that differ only by the seed (mode, size ratio, bridge
-volume, gravity), the mean and the sample standard deviation over the seeds of:
+volume, gravity, capillary law, growth steps), the mean and the sample standard
+deviation over the seeds of:
   c, mu          intercept and slope of the peak yield line (tau_peak against sigma_n
                  measured at the peak) and of the late-shear line (means over shear
                  strain 0.15-0.3);
-  c/c_th         c over mu sigma_th (Eq. 8) with the sample's s (Eq. 7) and with s = 1;
+  c/c_th         c over mu sigma_th (Eq. 8) with the sample's s (Eq. 7) and with s = 1,
+                 and over mu sigma_th_h (kappa_h = f0/R_h with s_h = <d>^3/<d^3>, not in the
+                 paper: docs/theory.md; runs made before it was reported show '-');
   z, gap, phi    bonds per sphere, gap bridges / all bonds, solid fraction of the slab
                  after consolidation (mean over the three normal stresses);
-  kappa          f0 / sqrt(R1 R2) from Soulie's fit, mean over the bonds (Eq. 2);
+  kappa          f0 / sqrt(R1 R2) of the run's law (Soulie's fit or the exact bridge,
+                 --law), mean over the bonds (Eq. 2); kappa_h = f0 / R_h likewise;
   sigma_t        tension runs: the peak tensile stress, and c/mu of the shear runs of
                  the same packings beside it (c = mu sigma_t);
   cpu            CPU seconds per run.
+A last table sets the exact-law runs beside the Soulie runs of the same size ratio and seed.
 Stresses in Pa, tension positive for sigma_t, compression positive for sigma_n.
 """
 import csv
@@ -38,6 +43,9 @@ def read_summary(path):
 def read_yield(path):
     with open(path) as f:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+NAN = float('nan')
 
 
 def read_cmd(path):
@@ -89,7 +97,8 @@ def main():
         r = {'name': name, 'cmd': c, 'cpu': float(cmd['cpu_s']), 'wall': float(cmd['wall_s']),
              'mode': option(c, 'mode', 'both'), 'ratio': float(option(c, 'size-ratio', '2')),
              'vratio': float(option(c, 'vratio', '1e-3')), 'g': float(option(c, 'gravity', '0')),
-             'seed': int(option(c, 'seed', '1')), 'dry': '--no-dry' not in c}
+             'seed': int(option(c, 'seed', '1')), 'dry': '--no-dry' not in c,
+             'law': option(c, 'law', 'soulie'), 'grow': int(option(c, 'grow-steps', '20000'))}
         r['sum'] = read_summary(os.path.join(d, name + '.summary.csv'))
         yp = os.path.join(d, name + '.yield.csv')
         r['yield'] = read_yield(yp) if os.path.exists(yp) else []
@@ -97,31 +106,36 @@ def main():
 
     groups = {}
     for r in runs:
-        groups.setdefault((r['mode'], r['ratio'], r['vratio'], r['g']), []).append(r)
+        groups.setdefault((r['mode'], r['ratio'], r['vratio'], r['g'], r['law'], r['grow']), []).append(r)
 
     print('# Coulomb cohesion study ([CoulombCohesion]): mean +- sample sd over seeds')
     print('# written by scripts/repro/cohesion_table.py from', d)
     print()
-    print('## Shear route: yield lines (wet), c / c_th with s (Eq. 7) and with s = 1')
+    print('## Shear route: yield lines (wet), c / c_th with s (Eq. 7), with s = 1 and with s_h (kappa_h)')
     print()
-    hdr = ['size ratio', 'V_b/(<d>/2)^3', 'g m/s^2', 'seeds', 's', 'c peak Pa', 'mu peak',
-           'c/c_th peak (s)', 'c/c_th peak (s=1)', 'c late Pa', 'mu late', 'c/c_th late (s)',
-           'c/c_th late (s=1)', 'z', 'gap %', 'phi', 'kappa N/m', 'cpu s/run', 'wall s/run']
+    hdr = ['size ratio', 'V_b/(<d>/2)^3', 'g m/s^2', 'law', 'growth steps', 'seeds', 's', 'c peak Pa', 'mu peak',
+           'c/c_th peak (s)', 'c/c_th peak (s=1)', 'c/c_th peak (s_h)', 'c late Pa', 'mu late', 'c/c_th late (s)',
+           'c/c_th late (s=1)', 'c/c_th late (s_h)', 'z', 'gap %', 'phi', 'kappa N/m', 'kappa_h N/m', 's_h',
+           'cpu s/run', 'wall s/run']
     print('| ' + ' | '.join(hdr) + ' |')
     print('|' + '---|' * len(hdr))
     shear_keys = sorted(k for k in groups if k[0] == 'shear')
     for k in shear_keys:
         g = groups[k]
         S = lambda key: [r['sum'].get(key, float('nan')) for r in g]
-        W = lambda key: [mean_sd([y[key] for y in r['yield'] if y['wet'] == 1])[0] for r in g]
-        cells = [f'{k[1]:g}', f'{k[2]:g}', f'{k[3]:g}', ','.join(str(r['seed']) for r in sorted(g, key=lambda r: r['seed'])),
+        W = lambda key: [mean_sd([y.get(key, NAN) for y in r['yield'] if y['wet'] == 1])[0] for r in g]
+        cells = [f'{k[1]:g}', f'{k[2]:g}', f'{k[3]:g}', k[4], f'{k[5]:g}',
+                 ','.join(str(r['seed']) for r in sorted(g, key=lambda r: r['seed'])),
                  fmt(*mean_sd(W('s'))[:2], 4),
                  fmt(*mean_sd(S('c_peak_Pa'))[:2]), fmt(*mean_sd(S('mu_wet_peak'))[:2]),
                  fmt(*mean_sd(S('ratio_c_peak_c_th_peak_mu'))[:2]), fmt(*mean_sd(S('ratio_c_peak_c_th_peak_mu_s1'))[:2]),
+                 fmt(*mean_sd(S('ratio_c_peak_c_th_peak_mu_h'))[:2]),
                  fmt(*mean_sd(S('c_Pa'))[:2]), fmt(*mean_sd(S('mu_wet'))[:2]),
                  fmt(*mean_sd(S('ratio_c_c_th'))[:2]), fmt(*mean_sd(S('ratio_c_c_th_s1'))[:2]),
+                 fmt(*mean_sd(S('ratio_c_c_th_h'))[:2]),
                  fmt(*mean_sd(W('z'))[:2]), fmt(*mean_sd([100 * x for x in W('gap_fraction')])[:2]),
                  fmt(*mean_sd(W('phi'))[:2], 4), fmt(*mean_sd(W('kappa_N_per_m'))[:2], 4),
+                 fmt(*mean_sd(W('kappa_h_N_per_m'))[:2], 4), fmt(*mean_sd(W('s_h'))[:2], 4),
                  fmt(*mean_sd([r['cpu'] for r in g])[:2]), fmt(*mean_sd([r['wall'] for r in g])[:2])]
         print('| ' + ' | '.join(cells) + ' |')
 
@@ -129,7 +143,7 @@ def main():
         with open(dat + '_ratio.dat', 'w') as f:
             f.write('# size_ratio s c/c_th_peak(s) sd c/c_th_peak(s=1) sd seeds  (gravity on, V_b/(<d>/2)^3 = 5e-4)\n')
             for k in shear_keys:
-                if k[2] != 5e-4 or k[3] == 0:
+                if k[2] != 5e-4 or k[3] == 0 or k[4] != 'soulie':
                     continue
                 g = groups[k]
                 a = mean_sd([r['sum']['ratio_c_peak_c_th_peak_mu'] for r in g])
@@ -140,7 +154,7 @@ def main():
         with open(dat + '_water.dat', 'w') as f:
             f.write('# vratio seed z gap_fraction c_peak_Pa c_th_peak_Pa(s) mu_peak kappa_N_per_m  (size ratio 2, gravity on)\n')
             for r in sorted(runs, key=lambda r: (r['vratio'], r['seed'])):
-                if r['mode'] != 'shear' or r['ratio'] != 2 or r['g'] == 0:
+                if r['mode'] != 'shear' or r['ratio'] != 2 or r['g'] == 0 or r['law'] != 'soulie':
                     continue
                 W = lambda key: mean_sd([y[key] for y in r['yield'] if y['wet'] == 1])[0]
                 f.write(f"{r['vratio']:g} {r['seed']} {W('z'):.4f} {W('gap_fraction'):.4f} {r['sum']['c_peak_Pa']:.3f} "
@@ -169,7 +183,7 @@ def main():
         if r['mode'] == 'shear' and r['g'] == 0:
             for q in runs:
                 if (q['mode'] == 'shear' and q['g'] > 0 and q['ratio'] == r['ratio'] and q['vratio'] == r['vratio']
-                        and q['seed'] == r['seed']):
+                        and q['seed'] == r['seed'] and q['law'] == r['law'] and q['grow'] == r['grow']):
                     pairs.append((q, r))
     if pairs:
         print()
@@ -193,11 +207,33 @@ def main():
         print('|---|---|---|---|---|---|---|---|')
         for t in sorted(tens, key=lambda r: (r['ratio'], r['vratio'], r['seed'])):
             sh = [q for q in runs if q['mode'] == 'shear' and q['ratio'] == t['ratio'] and q['vratio'] == t['vratio']
-                  and q['seed'] == t['seed'] and q['g'] > 0]
+                  and q['seed'] == t['seed'] and q['g'] > 0 and q['law'] == t['law'] and q['grow'] == t['grow']]
             cp = sh[0]['sum']['c_peak_Pa'] / sh[0]['sum']['mu_wet_peak'] if sh else float('nan')
             cl = sh[0]['sum']['c_Pa'] / sh[0]['sum']['mu_wet'] if sh else float('nan')
             print(f"| {t['seed']} | {t['ratio']:g} | {t['vratio']:g} | {t['sum']['sigma_t_Pa']:.1f} | "
                   f"{t['sum']['ratio_sigma_t_sigma_th']:.3f} | {cp:.1f} | {cl:.1f} | {t['cpu']:.0f} |")
+
+    exact = [r for r in runs if r['mode'] == 'shear' and r['law'] == 'exact']
+    if exact:
+        print()
+        print('## Exact law (tabulated Young-Laplace) beside Soulie, per run (the Soulie run of the same size ratio, '
+              'seed, bridge volume and gravity; Soulie refuses size ratio 10)')
+        print()
+        print('| size ratio | seed | law | growth steps | c peak Pa | mu peak | c/c_th peak (s) | (s=1) | (s_h) | '
+              'kappa N/m | kappa_h N/m | z | gap % | phi | cpu s |')
+        print('|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|')
+        for x in sorted(exact, key=lambda r: (r['ratio'], r['seed'])):
+            twins = [q for q in runs if q['mode'] == 'shear' and q['law'] == 'soulie' and q['ratio'] == x['ratio']
+                     and q['seed'] == x['seed'] and q['vratio'] == x['vratio'] and q['g'] == x['g']]
+            for r in [x] + twins:
+                W = lambda key: mean_sd([y.get(key, NAN) for y in r['yield'] if y['wet'] == 1])[0]
+                f = lambda v, d=3: '-' if math.isnan(v) else f'{v:.{d}f}'
+                S = r['sum']
+                print(f"| {r['ratio']:g} | {r['seed']} | {r['law']} | {r['grow']} | {S['c_peak_Pa']:.1f} | "
+                      f"{S['mu_wet_peak']:.3f} | {S['ratio_c_peak_c_th_peak_mu']:.3f} | "
+                      f"{S['ratio_c_peak_c_th_peak_mu_s1']:.3f} | {f(S.get('ratio_c_peak_c_th_peak_mu_h', NAN))} | "
+                      f"{W('kappa_N_per_m'):.4f} | {f(W('kappa_h_N_per_m'), 4)} | {W('z'):.3f} | "
+                      f"{100 * W('gap_fraction'):.1f} | {W('phi'):.4f} | {r['cpu']:.0f} |")
 
     print()
     print('## Runs')
