@@ -38,7 +38,8 @@ stop_at=$(study_deadline)
 # The exact law (tabulated Young-Laplace, --law exact) covers size ratio 10; its runs
 # (names with x) repeat size ratios 1 and 4 for the cross-check against Soulie. At size
 # ratio 10 the default growth leaves a loose packing (solid fraction 0.53 after the
-# pressure relief): its runs grow with 300000 steps (0.60).
+# pressure relief): its runs grow with 300000 steps (0.60); r4x-g3e5 changes only the
+# growth steps at size ratio 4 (against r4x), for the effect of the preparation.
 # Ordered so that a study stopped early has every kind of configuration for seed 1.
 configs="
 r2-s1        shear   2      1      5e-4   9.81   yes
@@ -83,6 +84,7 @@ r4x-s1       shear   4      1      5e-4   9.81   no     exact  -
 r1x-s1       shear   1      1      5e-4   9.81   no     exact  -
 r10x-s3      shear   10     3      5e-4   9.81   no     exact  300000
 r4x-s2       shear   4      2      5e-4   9.81   no     exact  -
+r4x-g3e5-s1  shear   4      1      5e-4   9.81   no     exact  300000
 r10x-s4      shear   10     4      5e-4   9.81   no     exact  300000
 r10x-s5      shear   10     5      5e-4   9.81   no     exact  300000
 r1x-s2       shear   1      2      5e-4   9.81   no     exact  -
