@@ -1,0 +1,6 @@
+command: triaxial --n 4000 --confining 10 --mu-prep 0 --E 1e9 --seed 2 --suction 20 --wet-only --friction-limit contact --packing PACKING --quiet --out DIR
+commit: 9cd6971 (plus the working tree at the time)
+date: 2026-12-18T03:27:38Z
+wall_s: 4258.36
+cpu_s: 443.75
+consolidated: no
