@@ -1,5 +1,6 @@
 # Critical states of the triaxial critical-state study (scripts/repro/triaxial_study.sh
-# critical-state), means of the dense and the loose sample; run in the data folder:
+# critical-state and stiffness): the table's means (the dense packing at the --stiff-at
+# pressures and E, dense and loose elsewhere); run in the data folder:
 #   cd docs/examples/data/triaxial-critical-state && gnuplot ../../../plots/triaxial_critical_state.gp
 # Reads critical_states.csv (scripts/repro/triaxial_critical_state_table.py --csv);
 # writes triaxial-critical-state.png: (a) q against p_cont and (b) q_cont against p_cont
