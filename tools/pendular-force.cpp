@@ -95,29 +95,6 @@ std::string size_text(const force::table_size& n) {
          std::to_string(n.n_gap);
 }
 
-// ${XDG_CACHE_HOME:-$HOME/.cache}/pendular, created if missing; nullopt (and why)
-// when there is no such place.
-std::optional<std::filesystem::path> cache_dir(std::string& why_not) {
-  namespace fs = std::filesystem;
-  fs::path base;
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  if (xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;  // XDG: a relative value is ignored
-  else if (home && *home) base = fs::path(home) / ".cache";
-  else {
-    why_not = "neither XDG_CACHE_HOME nor HOME is set";
-    return std::nullopt;
-  }
-  const fs::path dir = base / "pendular";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir, ec)) {
-    why_not = "cannot create " + dir.string() + ": " + (ec ? ec.message() : std::string("not a directory"));
-    return std::nullopt;
-  }
-  return dir;
-}
-
 // A file error as "FILE: reason" (a table file has no lines to name).
 std::string file_message(const std::exception& e) {
   if (const auto* p = dynamic_cast<const parse_error*>(&e); p && p->line() <= 0) return p->source() + ": " + p->reason();
@@ -128,7 +105,7 @@ std::shared_ptr<const force::capillary_table> get_table(const options& o, const 
   const bool named = !o.table_file.empty();
   std::string file = o.table_file, why_not;
   if (!named)
-    if (const auto dir = cache_dir(why_not)) file = (*dir / ("capillary-table-" + size_text(c.size) + ".bin")).string();
+    if (const auto dir = sealed::cache_dir(why_not)) file = (*dir / ("capillary-table-" + size_text(c.size) + ".bin")).string();
   // An existing file must hold this table (a truncated, foreign or other-size file is
   // an error and is never overwritten); a missing one is built and saved.
   std::error_code ec;

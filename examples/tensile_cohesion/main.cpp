@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "scene.hpp"
+#include <pendular/core/sealed_file.hpp>
 #include <pendular/core/text.hpp>
 
 using namespace pendular;
@@ -67,20 +68,12 @@ static void write_curve(const std::string& path, const tensile_scene::tensile_re
   }
 }
 
-// ${XDG_CACHE_HOME:-$HOME/.cache}/pendular/NAME, the directory created if missing; empty
-// (the table is then built for this run only) when there is no such place.
+// sealed::cache_dir()/NAME; empty (the table is then built for this run only) when there
+// is no such place.
 static std::string cache_path(const std::string& name) {
-  namespace fs = std::filesystem;
-  fs::path base;
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  if (xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;
-  else if (home && *home) base = fs::path(home) / ".cache";
-  else return {};
-  std::error_code ec;
-  fs::create_directories(base / "pendular", ec);
-  if (ec || !fs::is_directory(base / "pendular", ec)) return {};
-  return (base / "pendular" / name).string();
+  std::string why_not;
+  const auto dir = sealed::cache_dir(why_not);
+  return dir ? (*dir / name).string() : std::string();
 }
 
 static void print_dt(const char* tag, const tensile_scene::tensile_result& r) {

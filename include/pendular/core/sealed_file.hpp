@@ -27,13 +27,21 @@
 // payload_writer / payload_reader: trivially copyable values and vectors of them
 //   (a vector is a u64 count then the elements); the reader checks every count
 //   against the bytes left before allocating ("payload truncated at byte N").
+// cache_dir(why_not): ${XDG_CACHE_HOME:-$HOME/.cache}/pendular (a relative
+//   XDG_CACHE_HOME is ignored), created if missing: where the tools and examples keep
+//   files they build once (capillary tables); nullopt, and why in why_not, when there
+//   is no such place.
 #pragma once
 
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <system_error>
 #include <type_traits>
 #include <vector>
 
@@ -228,5 +236,26 @@ class payload_reader {
   std::string src_;
   std::size_t at_ = 0;
 };
+
+inline std::optional<std::filesystem::path> cache_dir(std::string& why_not) {
+  namespace fs = std::filesystem;
+  fs::path base;
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (xdg && *xdg && fs::path(xdg).is_absolute()) base = xdg;
+  else if (home && *home) base = fs::path(home) / ".cache";
+  else {
+    why_not = "neither XDG_CACHE_HOME nor HOME is set";
+    return std::nullopt;
+  }
+  const fs::path dir = base / "pendular";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir, ec)) {
+    why_not = "cannot create " + dir.string() + ": " + (ec ? ec.message() : std::string("not a directory"));
+    return std::nullopt;
+  }
+  return dir;
+}
 
 }  // namespace pendular::sealed
