@@ -19,7 +19,9 @@
 #                   0.5) dry and at S = 100 kPa at 200 kPa and E = 1 GPa; then at
 #                   p/E <= 2e-5, where the critical state no longer moves with E: the
 #                   seven suctions at 200 kPa and E = 10 GPa, the other six at 10 kPa and
-#                   E = 1 GPa, and sigma_3 = 50 kPa at E = 2.5 GPa (dry, S = 100, 700 kPa)
+#                   E = 1 GPa, and sigma_3 = 50 kPa at E = 2.5 GPa (dry, S = 100, 700 kPa);
+#                   the loose packing (mu_prep 0.5) dry and at the seven suctions at 10 kPa
+#                   (E = 1 GPa) and 200 kPa (E = 10 GPa); the other five suctions at 50 kPa
 #   seeds           seeds 3 and 4 of critical-state's dense 10 kPa packing, dry and S = 100 kPa
 # BIN: the triaxial program (default build/dev/examples/triaxial); OUT: result folder
 # (default docs/examples/data/triaxial-STUDY). Each configuration writes OUT/<name>.txt
@@ -76,7 +78,13 @@ configs() {
       for S in 100 20 700 50 200 300 5000; do echo "E10-s200-S$S 200 $S contact 0 1e10 2"; done
       for S in 20 700 50 200 300 5000; do echo "E1-s10-S$S 10 $S contact 0 1e9 2"; done
       echo "E2.5-s50-dry 50 0 - 0 2.5e9 2"
-      for S in 100 700; do echo "E2.5-s50-S$S 50 $S contact 0 2.5e9 2"; done ;;
+      for S in 100 700; do echo "E2.5-s50-S$S 50 $S contact 0 2.5e9 2"; done
+      for s3E in 10:1e9:E1 200:1e10:E10; do
+        IFS=: read -r s3 E tag <<< "$s3E"
+        echo "$tag-s$s3-l-dry $s3 0 - 0.5 $E 2"
+        for S in 20 50 100 200 300 700 5000; do echo "$tag-s$s3-l-S$S $s3 $S contact 0.5 $E 2"; done
+      done
+      for S in 20 50 200 300 5000; do echo "E2.5-s50-S$S 50 $S contact 0 2.5e9 2"; done ;;
     seeds)
       for seed in 3 4; do
         echo "seed$seed-s10-dry 10 0 - 0 1e8 $seed"
