@@ -94,6 +94,8 @@ class engine {
   // Rupture gap of a full bridge between radii a <= b; throws invalid_parameter
   // outside the law's domain.
   virtual double rupture_gap(double a, double b) const = 0;
+  // every bridge between radii in [a, b] in the law's domain (constant volume; throws)
+  virtual void check_radii(double a, double b) const = 0;
   virtual bool irreversible() const = 0;
   virtual bool suction() const = 0;
   virtual void compute(PairPendular& p) = 0;
@@ -112,6 +114,9 @@ class engine_t final : public engine {
   static constexpr int doubles = static_cast<int>((sizeof(state) + sizeof(double) - 1) / sizeof(double));
   int state_doubles() const override { return doubles; }
   double rupture_gap(double a, double b) const override { return m_.capillary.rupture_gap(a, b); }
+  void check_radii(double a, double b) const override {
+    if constexpr (requires { m_.capillary.check_radii(a, b); }) m_.capillary.check_radii(a, b);
+  }
   bool irreversible() const override { return m_.capillary.reform == wet::reformation::irreversible; }
   bool suction() const override { return M::capillary_type::suction_controlled; }
   void compute(PairPendular& p) override;
@@ -652,8 +657,9 @@ void PairPendular::init_style() {
   if (ifix < 0) error->all(FLERR, "pair pendular: its neighbour-history fix is missing");
   fix_history = dynamic_cast<FixNeighHistory*>(modify->fix[ifix]);
 
-  // the radii present: their largest rupture gap sets the cut-off, and every pair
-  // of them must lie in the law's domain (refused here rather than mid-run)
+  // the radii present: their largest rupture gap sets the cut-off, and every bridge
+  // the films may form between them (full to min_fraction of it) must lie in the
+  // law's domain (refused here rather than mid-run)
   double lo = 1e300, hi = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     lo = std::min(lo, atom->radius[i]);
@@ -678,6 +684,11 @@ void PairPendular::init_style() {
                    rad_max, ex.what());
       }
     }
+  try {
+    eng->check_radii(rad_min, rad_max);
+  } catch (const std::exception& ex) {
+    error->all(FLERR, "pair pendular: radii {} to {} m present: {}", rad_min, rad_max, ex.what());
+  }
 }
 
 double PairPendular::init_one(int /*i*/, int /*j*/) {

@@ -115,13 +115,14 @@ void check_cycle(const cycle_log& log, double s_rup, double tol, int min_samples
 
 // Constant volume: capillary<Law>, films of 10 V each (the bridge takes exactly V).
 template <class Law>
-void constant_volume_cycle(const Law& law, double tol = 1e-12) {
+void constant_volume_cycle(const Law& law, double tol = 1e-12, double min_fraction = 0.01) {
   using cap = dem::capillary<Law>;
   using M = dem::model<lsd, dem::no_friction, cap>;
   const auto pl = law.pair(R1, R2, V);
   const double s_rup = law.rupture_distance(pl);
   REQUIRE(s_rup > 0);
-  dem::simulation<M> sim(M(contact(), dem::no_friction{}, cap(law, V)), open_box(), dt, 2e-4);
+  dem::simulation<M> sim(M(contact(), dem::no_friction{}, cap(law, V, dem::bond_creation::at_contact, dem::reformation::reversible, min_fraction)),
+                         open_box(), dt, 2e-4);
   const double s0 = 1.3 * s_rup;  // start beyond the rupture distance: no bridge on approach
   const double x1[3] = {-R1 - 0.5 * s0, 0, 0}, x2[3] = {R2 + 0.5 * s0, 0, 0}, v[3] = {0, 0, 0};
   sim.add_sphere(x1, v, R1, 2500, 10 * V);
@@ -179,11 +180,15 @@ TEST_CASE("DEM bridge cycle: young-laplace (exact meniscus solved each step)") {
 
 TEST_CASE("DEM bridge cycle: tabulated (smallest table)") {
   // 3 x 2 x 2 nodes, 4 gap intervals (as tests/unit/tabulated_file.cpp): a coarse
-  // table, but the stepper and the reference use the same one.
+  // table, but the stepper and the reference use the same one. Its V/R1^3 floor 1e-4
+  // needs min_fraction >= 0.0432 here (prepare() refuses 0.01: the smallest bridge
+  // between the two largest spheres would leave the table).
   const force::table_domain d{1e-4, 1e-2, 2.0, 0.0, 0.3};
   const force::table_size n{3, 2, 2, 4};
   auto table = std::make_shared<const force::capillary_table>(force::capillary_table::build(d, n, 1e-9));
-  constant_volume_cycle(force::tabulated<double, 4>(gam, theta, table));
+  const force::tabulated<double, 4> law(gam, theta, table);
+  CHECK_THROWS_AS(constant_volume_cycle(law), invalid_parameter);
+  constant_volume_cycle(law, 1e-12, 0.05);
 }
 
 TEST_CASE("DEM bridge cycle: gorge at constant suction, toroidal and exact meniscus") {

@@ -135,7 +135,8 @@ class simulation {
 
   // Checks the time step, sizes the neighbour search, builds pairs and bonds formed
   // at preparation. A capillary model's rupture distance is computed (and its law's
-  // domain validated) for the largest and for every distinct radius with the largest.
+  // domain validated) for the largest and for every distinct radius with the largest,
+  // and a constant-volume model's bridges from full to min_fraction of it.
   void prepare() {
     const T dtc = critical_time_step();
     if (S_.dt > S_.safety * dtc) {
@@ -153,16 +154,15 @@ class simulation {
         if (i > 0 && p.R[i] == p.R[i - 1]) continue;
         S_.s_rup_max = std::max(S_.s_rup_max, detail::rupture_gap(S_, std::min(p.R[i], Rmax), Rmax));
       }
-      // The law's volume range at its large end, here rather than at a bond's
-      // formation in mid-run: a full bridge between the two smallest spheres. (A
-      // bridge that short films make smaller than the range still refuses at its
-      // formation: wet/capillary.hpp.)
+      // Every bridge the films may form, from the full one between the two smallest
+      // spheres to min_fraction of it between the two largest, lies in the law's
+      // domain (wet::capillary::check_radii), here rather than at a formation in mid-run.
       const auto& cap = S_.model.capillary;
-      if constexpr (requires { cap.bridge_volume; cap.law.pair(T(1), T(1), T(1)); })
+      if constexpr (requires { cap.check_radii(T(1), T(1)); })
         if (p.size() > 0) {
           T Rmin = Rmax;
           for (std::size_t i = 0; i < p.size(); ++i) Rmin = std::min(Rmin, p.R[i]);
-          (void)cap.law.pair(Rmin, Rmin, cap.bridge_volume);
+          cap.check_radii(Rmin, Rmax);
         }
     }
     if constexpr (Model::has_viscous && !Model::has_capillary)

@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 #include "../core/config.hpp"
 #include "../core/validate.hpp"
@@ -78,12 +80,43 @@ struct capillary {
   // Rupture gap of a new bridge between spheres of radii a <= b (validated, host).
   T rupture_gap(T a, T b) const { return law.rupture_distance(law.pair(a, b, bridge_volume)); }
 
+  // Validates (host, once) every bridge this model may form between spheres of radii
+  // in [Rmin, Rmax], so that no formation refuses in mid-run: the law's domain is a
+  // box in (R2/R1, V/R_ref^3) and V/R_ref^3 is largest for the full bridge between
+  // the two smallest spheres and smallest for the smallest bridge the films may form,
+  // min_fraction * bridge_volume, between the two largest (R_ref = R_D, R1 or R2
+  // alike). A refusal of the small end names min_fraction and the least value the
+  // law's range allows (min_fraction = 0 lets bridges of any volume form, so it is
+  // refused by every law).
+  void check_radii(T Rmin, T Rmax) const {
+    validate::positive("Rmin", Rmin);
+    if (!(Rmax >= Rmin)) throw invalid_parameter("Rmax", double(Rmax), "[Rmin, inf) m");
+    for (T a : {Rmin, Rmax})
+      for (T c : {Rmin, Rmax})
+        if (a <= c) (void)law.pair(a, c, bridge_volume);
+    const T Vs = min_fraction * bridge_volume;
+    const double least = law.domain().v_min * double(Rmax) * double(Rmax) * double(Rmax) / double(bridge_volume);
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "[%.6g, 1] for this law and these radii (the smallest bridge the films may form, min_fraction x "
+                  "bridge_volume = %.6g m^3, between the largest spheres, R = %.6g m, ",
+                  least, double(Vs), double(Rmax));
+    if (!(Vs > T(0))) throw invalid_parameter("min_fraction", double(min_fraction), std::string(buf) + "has no volume)");
+    try {
+      for (T a : {Rmin, Rmax})
+        for (T c : {Rmin, Rmax})
+          if (a <= c) (void)law.pair(a, c, Vs);
+    } catch (const invalid_parameter& e) {
+      throw invalid_parameter("min_fraction", double(min_fraction), std::string(buf) + "is outside the law: " + e.what() + ")");
+    }
+  }
+
   bool may_form(const state_type& b, bool at_preparation) const noexcept {
     return !b.alive && (at_preparation || reform != reformation::irreversible || !b.broken);
   }
   // Forms a bridge if the films hold enough liquid; returns whether it formed.
   // Throws invalid_parameter if the pair lies outside the law's domain (a bridge
-  // reduced by short films included: min_fraction * bridge_volume must be in it).
+  // reduced by short films included; check_radii() refuses such a run at its start).
   // A bridge smaller than bridge_volume (films short of liquid) has a shorter
   // rupture distance: at gap s beyond it, none forms (a formation at preparation).
   bool form(state_type& b, T Ri, T Rj, T s, pair_liquid<T> liq) const {

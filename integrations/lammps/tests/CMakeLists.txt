@@ -53,7 +53,7 @@ if(PENDULAR_PYTHON3)
 endif()
 
 # Bad input is refused with a LAMMPS error naming the keyword, value and range.
-foreach(_case theta newton film volume cutoff gamma table redefine)
+foreach(_case theta newton film volume min_fraction cutoff gamma table redefine)
   add_test(NAME lammps/refuse_${_case}
            COMMAND pendular-lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/refuse/${_case}.in -var dir
                    ${CMAKE_CURRENT_SOURCE_DIR}/refuse -log none -echo none)
@@ -75,6 +75,9 @@ set_tests_properties(lammps/refuse_cutoff PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: cutoff = 0.0009 m: allowed >= 0.00")
 set_tests_properties(lammps/refuse_volume PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: radii .* invalid parameter V/R_D\\^3 = 8000: allowed range")
+# a bridge of 0.001 x 1e-12 m^3 between spheres of 0.5 mm: V/R^3 8e-6, below Willett's 1e-5
+set_tests_properties(lammps/refuse_min_fraction PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair pendular: radii .* invalid parameter min_fraction = 0.001: allowed range \\[0.00125, 1\\]")
 
 # The same scene in LAMMPS and in pendular's stepper: the same trajectory over the
 # first 3,000 steps (docs/lammps.md has the longer, statistical comparison).

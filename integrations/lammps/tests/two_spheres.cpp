@@ -180,13 +180,14 @@ int main(int argc, char** argv) {
              make_closed_form<double>("rabinovich", gamma_, theta));
   // the tabulated law: a small table (3 x 2 x 2 nodes, the style's 24 gap intervals)
   // built here and written to a file the style reads; the reference is the same
-  // file loaded here
+  // file loaded here. Its V/R1^3 floor 1e-4 needs min_fraction >= 0.034 for these radii.
   if (argc > 1) {
     const std::string path = argv[1];
     const pendular::force::table_domain d{1e-4, 1e-2, 2.0, 0.0, 0.3};
     pendular::force::capillary_table::build(d, {3, 2, 2, 24}, 1e-9).save(path);
     auto t = std::make_shared<const pendular::force::capillary_table>(pendular::force::capillary_table::load(path));
-    run_case("tabulated", pendular::force::tabulated<double>(gamma_, theta, t), false, "table " + path);
+    run_case("tabulated", pendular::force::tabulated<double>(gamma_, theta, t), false,
+             "table " + path + " min_fraction 0.05");
   }
   run_suction(1000);
   run_suction(10000);
