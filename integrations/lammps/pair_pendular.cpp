@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -162,6 +163,29 @@ void engine_t<M>::compute(PairPendular& p) {
   // rank's list (newton off), so its count is complete; ghosts get theirs, with their
   // films, by one forward communication.
   // (Constant suction draws on the reservoir, not the films: no counts.)
+  // Irreversible bonds: a pair whose bond broke is remembered by both atoms (the tag of
+  // the other), so a pair that left the neighbour list, and with it its history, still
+  // may not bond again. Each rank records the owned atom of the pairs it computes
+  // (newton off: a pair across ranks is computed on both).
+  int** brk = keep_broken ? atom->iarray[p.broken_index] : nullptr;
+  constexpr int slots = PairPendular::broken_slots;
+  auto broke_before = [&](int i, int j) {  // i owned
+    const int* row = brk[i];
+    for (int k = 0; k < slots && row[k] != 0; ++k)
+      if (row[k] == tag[j]) return true;
+    return false;
+  };
+  auto remember = [&](int i, int j) {  // i owned
+    int* row = brk[i];
+    int k = 0;
+    while (k < slots && row[k] != 0) ++k;
+    if (k == slots || tag[j] > std::numeric_limits<int>::max())
+      p.error->one(FLERR, "pair pendular: atom {}: irreversible bonds broken with more than {} atoms, or atom ID {} "
+                   "above {} (the style remembers {} partners per atom, as integers)",
+                   tag[i], slots, tag[j], std::numeric_limits<int>::max(), slots);
+    row[k] = static_cast<int>(tag[j]);
+  };
+
   double* cand = p.cand.data();
   std::fill(cand, cand + nlocal, 0.0);
   for (int ii = 0; ii < (M::capillary_type::suction_controlled ? 0 : inum); ++ii) {
@@ -185,6 +209,7 @@ void engine_t<M>::compute(PairPendular& p) {
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double rsum = radius[i] + radius[j];
       if (rsq >= rsum * rsum || !(rsum - std::sqrt(rsq) > 0)) continue;  // interact()'s contact test
+      if (!touch[jj] && keep_broken && broke_before(i, j)) continue;
       cand[i] += 1;
       if (j < nlocal) cand[j] += 1;
     }
@@ -231,8 +256,10 @@ void engine_t<M>::compute(PairPendular& p) {
       state st;
       if (touch[jj])
         std::memcpy(static_cast<void*>(&st), &values[doubles * jj], sizeof st);
-      else
+      else {
         wet::init_pair(m_, st, in.Ri, in.Rj);
+        if (keep_broken && broke_before(i, j)) st.bond.broken = 1;
+      }
       // the shares of the films this pair may draw on (all of it for a single formation)
       const double share_lo = cand[lo] > 1 ? film[lo] / cand[lo] : film[lo];
       const double share_hi = cand[hi] > 1 ? film[hi] / cand[hi] : film[hi];
@@ -253,6 +280,10 @@ void engine_t<M>::compute(PairPendular& p) {
       if (commit) {
         std::memcpy(&values[doubles * jj], static_cast<const void*>(&st), sizeof st);
         touch[jj] = (st.bond.alive || out.contact || (keep_broken && st.bond.broken)) ? 1 : 0;
+        if (keep_broken && out.ruptured) {
+          remember(i, j);
+          if (j < nlocal) remember(j, i);
+        }
         if (counts) {
           formed += out.formed;
           ruptured += out.ruptured;
@@ -397,6 +428,7 @@ PairPendular::~PairPendular() {
     modify->delete_fix("NEIGH_HISTORY_PENDULAR_DUMMY" + std::to_string(instance_me));
   else
     modify->delete_fix("NEIGH_HISTORY_PENDULAR" + std::to_string(instance_me));
+  if (!broken_fix.empty() && modify->find_fix(broken_fix) >= 0) modify->delete_fix(broken_fix);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -656,6 +688,18 @@ void PairPendular::init_style() {
   const int ifix = modify->find_fix("NEIGH_HISTORY_PENDULAR" + std::to_string(instance_me));
   if (ifix < 0) error->all(FLERR, "pair pendular: its neighbour-history fix is missing");
   fix_history = dynamic_cast<FixNeighHistory*>(modify->fix[ifix]);
+  if (eng->irreversible()) {  // the per-atom record of broken bonds (compute())
+    const std::string id = "PENDULAR_BROKEN" + std::to_string(instance_me);
+    const std::string name = "pendular_broken" + std::to_string(instance_me);
+    if (modify->find_fix(id) < 0)
+      modify->add_fix(fmt::format("{} all property/atom i2_{} {} ghost no", id, name, broken_slots));
+    broken_fix = id;
+    int flag = -1, cols = -1;
+    broken_index = atom->find_custom(name.c_str(), flag, cols);
+    if (broken_index < 0 || flag != 0 || cols != broken_slots)
+      error->all(FLERR, "pair pendular: its per-atom record of broken bonds (i2_{}, {} columns) is missing", name,
+                 broken_slots);
+  }
 
   // the radii present: their largest rupture gap sets the cut-off, and every bridge
   // the films may form between them (full to min_fraction of it) must lie in the

@@ -58,6 +58,12 @@ class PairPendular : public LAMMPS_NS::Pair {
   double rupture_max = 0;           // largest rupture gap over the radii present
   double rad_min = 0, rad_max = 0;  // radii present at init_style
   double cutoff_user = 0;           // `cutoff` keyword (0: automatic)
+  // irreversible bonds: the tags of the atoms each atom's bonds broke with, a per-atom
+  // integer array of fix property/atom (so it migrates with the atom and is written to
+  // restart files), 0 = empty slot
+  static constexpr int broken_slots = 32;
+  int broken_index = -1;
+  std::string broken_fix;
   // cumulative counts of this rank (each pair counted on one rank only)
   double n_formed = 0, n_ruptured = 0;
   long double drawn = 0;  // net liquid drawn from the reservoir (constant suction)

@@ -5,7 +5,9 @@
 // a new process, as a user does); at the same gap the force is still pendular's law
 // called directly (no bridge forms at a gap: without the stored bond it would be 0),
 // each film holds half of what the bridge did not take (equal films share the
-// bridge's volume equally), and films + bridge hold the liquid.
+// bridge's volume equally), and films + bridge hold the liquid. Bonds are
+// irreversible: a second pair (atoms 3 and 4) bonds, breaks and parts beyond the
+// neighbour list before the restart, and does not bond again at contact after it.
 #include <mpi.h>
 
 #include <cmath>
@@ -53,13 +55,22 @@ int main(int argc, char** argv) {
     for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
                           "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
                           "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.00119 0 0",
-                          "set atom 1 diameter 1e-3", "set atom 2 diameter 1.4e-3", "set group all density 2500",
-                          "fix film all property/atom d_film", "set group all d_film 1e-12",
+                          "create_atoms 1 single 0 0.005 0", "create_atoms 1 single 0.00119 0.005 0",
+                          "set atom 1 diameter 1e-3", "set atom 2 diameter 1.4e-3", "set atom 3 diameter 1e-3",
+                          "set atom 4 diameter 1.4e-3", "set group all density 2500", "fix film all property/atom d_film",
+                          "set group all d_film 1e-12",
                           "pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary willett gamma 0.072 "
-                          "theta 0.2 volume 1e-12 lubrication 1e-3 5e-7",
+                          "theta 0.2 volume 1e-12 bonds irreversible lubrication 1e-3 5e-7",
                           "pair_coeff * *", "timestep 1e-7", "compute p all pair pendular",
                           "thermo_style custom step c_p[1]", "run 1"})
       lmp->input->one(c);
+    check(wet(lmp)[0] == 2, "before the restart: two bridges at contact");
+    // atoms 3 and 4: the bond breaks (gap 2e-4 m, beyond the rupture gap 1.1e-4 m),
+    // then atom 4 moves far beyond the cut-off and the skin (the pair leaves the list)
+    for (const char* c : {"set atom 4 x 0.0014", "velocity all set 0 0 0", "run 1", "set atom 4 x 0.009",
+                          "velocity all set 0 0 0", "run 1"})
+      lmp->input->one(c);
+    check(wet(lmp)[0] == 1, "before the restart: the bond of atoms 3 and 4 broke");
     char c[96];
     std::snprintf(c, sizeof c, "set atom 2 x %.17g", R1 + R2 + s);
     lmp->input->one(c);
@@ -84,7 +95,10 @@ int main(int argc, char** argv) {
     check(wet(lmp)[0] == 1, "after the restart: one bridge");
     check(lmp->atom->dvector[0][i1] == film1 && lmp->atom->dvector[0][i2] == film2,
           "after the restart: the films as written");
-    check(std::abs(wet(lmp)[1] + wet(lmp)[2] - 2e-12) <= 1e-12 * 2e-12, "after the restart: films + bridge = 2e-12 m^3");
+    check(std::abs(wet(lmp)[1] + wet(lmp)[2] - 4e-12) <= 1e-12 * 4e-12, "after the restart: films + bridge = 4e-12 m^3");
+    for (const char* c : {"set atom 4 x 0.00119", "velocity all set 0 0 0", "run 1"}) lmp->input->one(c);
+    check(wet(lmp)[0] == 1 && wet(lmp)[3] == 1,
+          "after the restart: atoms 3 and 4 touch and do not bond again (irreversible, broken before the restart)");
     delete lmp;
     std::remove(file.c_str());
   }

@@ -167,6 +167,52 @@ void run_suction(double suction) {
         tag + ": past the largest gap: force 0, no bridge, the volume back in the reservoir");
   delete lmp;
 }
+// Irreversible bonds are remembered after the pair leaves the neighbour list: a bridge
+// forms at contact and breaks, the spheres part far beyond the cut-off and the skin
+// (each `run 1` rebuilds the list, dropping the pair and its history) and touch again.
+// Reversible: a new bridge forms; irreversible: none.
+void run_rebond(const std::string& bonds) {
+  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
+  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
+  pendular_lammps_register(lmp);
+  auto cmd = [&](const std::string& c) { lmp->input->one(c); };
+  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
+                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
+                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0",
+                        "create_atoms 1 single 0.005 0 0", "set atom 1 diameter 1e-3", "set atom 2 diameter 1.4e-3",
+                        "set atom 3 diameter 1.4e-3", "set group all density 2500",
+                        "fix film all property/atom d_film", "set group all d_film 1e-12"})
+    cmd(c);
+  cmd("pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary willett gamma 0.072 theta 0.2 volume "
+      "1e-12 bonds " + bonds);
+  cmd("pair_coeff * *");
+  cmd("timestep 1e-7");
+  cmd("compute p all pair pendular");
+  cmd("thermo_style custom step c_p[1]");
+  auto bridges = [&] { return static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1))[0]; };
+  auto place = [&](int atom, double x) {
+    char c[96];
+    std::snprintf(c, sizeof c, "set atom %d x %.17g", atom, x);
+    cmd(c);
+    cmd("velocity all set 0 0 0");
+    cmd("run 1");
+  };
+  const std::string what = bonds + " bonds: ";
+  place(2, 0.0011);
+  check(bridges() == 1, what + "a bridge at contact");
+  place(2, 0.0014);  // gap 2e-4 m, beyond the rupture gap (1.1e-4 m)
+  check(bridges() == 0, what + "it broke");
+  place(2, 0.009);  // far beyond cut-off + skin: the pair leaves the neighbour list
+  check(bridges() == 0, what + "apart");
+  place(2, 0.0011);
+  const double expect = bonds == "irreversible" ? 0 : 1;
+  check(bridges() == expect, what + (expect ? "a new bridge at the next contact" : "no new bridge at the next contact"));
+  // atom 3 never bonded with atom 1: its first contact forms a bridge either way
+  place(2, 0.009);
+  place(3, -0.0011);
+  check(bridges() == 1, what + "a pair that never bonded bonds at contact");
+  delete lmp;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -191,6 +237,8 @@ int main(int argc, char** argv) {
   }
   run_suction(1000);
   run_suction(10000);
+  run_rebond("reversible");
+  run_rebond("irreversible");
   std::printf("%d passed, %d failed\n", passes, fails);
   MPI_Finalize();
   return fails == 0 ? 0 : 1;
