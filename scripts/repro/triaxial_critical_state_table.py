@@ -29,9 +29,10 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
    the dense packing's critical state at each E. --stiff-at sigma_3[:E],...: at these
-   sigma_3 (kPa) tables 2 and 3 use the runs of DIR2 at E GPa (default 1) instead of DIR's,
-   and the means there are the dense packing's (the loose one did not run at every
-   suction); a sigma_3 that DIR lacks is added from DIR2 this way.
+   sigma_3 (kPa) tables 2 and 3 use the runs of DIR2 at E GPa (default 1) instead of DIR's;
+   the means there are of dense and loose where the loose packing ran at every suction
+   the dense one did, else the dense packing's alone; a sigma_3 that DIR lacks is added
+   from DIR2 this way.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -149,7 +150,7 @@ def main():
         pairs.setdefault((r["conf"], r["S"], r["E"]), {})[r["prep"]] = r
     if stiff_at:
         # at these sigma_3 the analysis takes the stiffness study's runs at the E given
-        # in place of DIR's (the means: dense only, see below)
+        # in place of DIR's (the means: see below)
         runs = [r for r in runs if r["conf"] not in stiff_at] + \
                [r for r in stiff if r["E"] == stiff_at.get(r["conf"])]
         print("In the tables after the dense-and-loose one: " + ", ".join(
@@ -184,12 +185,18 @@ def main():
               f"|e dense - e loose| mean {sum(de) / len(de):.4f}, largest {max(de):.4f}; |M dense - M loose| "
               f"mean {sum(dM) / len(dM):.4f}, largest {max(dM):.4f}.\n")
 
-    # means of dense and loose
+    # means of dense and loose; at a --stiff-at pressure where the loose packing did
+    # not run at every suction the dense one ran, the dense runs alone (so that wet and
+    # dry there come from the same packing; the loose ones are in the table above)
+    dense_only = set()
+    for c in stiff_at:
+        Sd = {S for (cc, S), pr in by.items() if cc == c and "d" in pr}
+        Sl = {S for (cc, S), pr in by.items() if cc == c and "l" in pr}
+        if Sd != Sl:
+            dense_only.add(c)
     avg = {}
     for key, pr in by.items():
-        # at the --stiff-at pressures only the dense packing ran wet: its dry run is the
-        # reference there (the loose one is in the dense-and-loose table above)
-        pair = [pr["d"]] if key[0] in stiff_at and "d" in pr else list(pr.values())
+        pair = [pr["d"]] if key[0] in dense_only and "d" in pr else list(pr.values())
         m = {k: mean_of(pair, k) for k in ("q", "p", "p_cont", "q_cont", "e", "S_r", "Z_s", "Z_w", "dDs", "dG",
                                            "dDsG", "dDw", "Ms20", "Mw21", "f_cont0", "f_cap0", "f_cap_max", "Bo")}
         m["M"] = m["q"] / m["p"]
