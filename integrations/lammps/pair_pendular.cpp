@@ -36,6 +36,7 @@
 
 #include <pendular/core/error.hpp>
 #include <pendular/force/capillary/gorge.hpp>
+#include <pendular/force/capillary/gorge_table.hpp>
 #include <pendular/force/capillary/registry.hpp>
 #include <pendular/force/capillary/tabulated.hpp>
 #include <pendular/force/contact/hertz.hpp>
@@ -80,6 +81,11 @@ struct spec {
        min_fraction_set = false;
   double suction = 0;  // law gorge: constant suction (Pa)
   force::meniscus_model meniscus = force::meniscus_model::toroidal;
+  // law gorge: tabulated once on radii [tab_rmin, tab_rmax] (m), tab_nr x tab_nr radius
+  // nodes and tab_ns gap nodes (force::gorge_table)
+  bool tabulate = false, tab_nodes_set = false;
+  double tab_rmin = 0, tab_rmax = 0;
+  int tab_nr = 5, tab_ns = 129;
   std::optional<bridge::rupture_rule> rupture;
   std::string table;
   wet::reformation reform = wet::reformation::reversible;
@@ -359,6 +365,9 @@ std::unique_ptr<engine> constant_volume(const spec& s, const C& c, const L& law)
   if (!s.volume_set) throw invalid_parameter("volume", std::string("(none)"), "`volume V` (bridge volume, m^3)");
   if (s.meniscus_set)
     throw invalid_parameter("meniscus", std::string("given"), "only with law gorge (constant suction)");
+  if (s.tabulate || s.tab_nodes_set)
+    throw invalid_parameter(s.tabulate ? "tabulate" : "tabulate_nodes", std::string("given"),
+                            "only with law gorge (constant suction; law tabulated reads its table with `table`)");
   if (s.suction_set)
     throw invalid_parameter("suction", s.suction, "only with law gorge (constant suction); law " + s.law +
                                                       " holds the bridge volume constant");
@@ -387,9 +396,15 @@ std::unique_ptr<engine> with_law(const spec& s, const C& c) {
     if (s.rupture)
       throw invalid_parameter("rupture", std::string("given"), "none for law gorge (a bridge exists up to the "
                                                               "largest gap of a meniscus at the suction)");
-    return make_engine(s, c, wet::capillary_suction<force::gorge<double>>(
-                                 force::gorge<double>(s.gamma, s.theta, s.suction, s.meniscus),
-                                 wet::bond_creation::at_contact, s.reform));
+    const force::gorge<double> law(s.gamma, s.theta, s.suction, s.meniscus);
+    if (s.tab_nodes_set && !s.tabulate)
+      throw invalid_parameter("tabulate_nodes", std::string("given"), "only with `tabulate R_MIN R_MAX`");
+    if (s.tabulate)
+      return make_engine(s, c, wet::capillary_suction<force::gorge_table<double>>(
+                                   force::gorge_table<double>(law, s.tab_rmin, s.tab_rmax, s.tab_nr, s.tab_ns),
+                                   wet::bond_creation::at_contact, s.reform));
+    return make_engine(s, c, wet::capillary_suction<force::gorge<double>>(law, wet::bond_creation::at_contact,
+                                                                          s.reform));
   }
   if (!s.table.empty()) throw invalid_parameter("table", s.table, "only with law tabulated");
   const auto law = force::make_closed_form<double>(s.law, s.gamma, s.theta, s.rupture);
@@ -449,7 +464,8 @@ const char* const usage =
     "pair_style pendular hooke KN KT GN GT [damping restitution|mass_weighted|absolute] | hertz E NU E_REST, "
     "then keywords: friction MU [limit contact|contact_capillary|contact_capillary_viscous], "
     "capillary LAW gamma G theta RAD|theta_deg DEG volume V [rupture lian|willett] [table FILE] "
-    "[min_fraction F] (or capillary gorge gamma G theta RAD suction S [meniscus toroidal|exact]), bonds reversible|irreversible, lubrication ETA S0|off, film NAME, cutoff D "
+    "[min_fraction F] (or capillary gorge gamma G theta RAD suction S [meniscus toroidal|exact] "
+    "[tabulate R_MIN R_MAX [tabulate_nodes NR NS]]), bonds reversible|irreversible, lubrication ETA S0|off, film NAME, cutoff D "
     "(docs/lammps.md)";
 }
 
@@ -551,6 +567,18 @@ void PairPendular::settings(int narg, char** arg) {
             s.meniscus = force::meniscus_model::exact;
           else
             error->all(FLERR, "pair_style pendular: meniscus = {}: allowed toroidal or exact", a[k + 1]);
+        } else if (q == "tabulate") {
+          need(3, "tabulate");
+          s.tabulate = true;
+          s.tab_rmin = num(k + 1);
+          s.tab_rmax = num(k + 2);
+          k += 1;  // one value more than the two-word keywords
+        } else if (q == "tabulate_nodes") {
+          need(3, "tabulate_nodes");
+          s.tab_nodes_set = true;
+          s.tab_nr = utils::inumeric(FLERR, a[k + 1].c_str(), false, lmp);
+          s.tab_ns = utils::inumeric(FLERR, a[k + 2].c_str(), false, lmp);
+          k += 1;
         } else if (q == "min_fraction") {
           need(2, "min_fraction");
           s.min_fraction = num(k + 1);

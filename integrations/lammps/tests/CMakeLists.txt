@@ -53,7 +53,7 @@ if(PENDULAR_PYTHON3)
 endif()
 
 # Bad input is refused with a LAMMPS error naming the keyword, value and range.
-foreach(_case theta newton film volume min_fraction cutoff gamma table redefine)
+foreach(_case theta newton film volume min_fraction tabulate cutoff gamma table redefine)
   add_test(NAME lammps/refuse_${_case}
            COMMAND pendular-lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/refuse/${_case}.in -var dir
                    ${CMAKE_CURRENT_SOURCE_DIR}/refuse -log none -echo none)
@@ -78,6 +78,10 @@ set_tests_properties(lammps/refuse_volume PROPERTIES PASS_REGULAR_EXPRESSION
 # a bridge of 0.001 x 1e-12 m^3 between spheres of 0.5 mm: V/R^3 8e-6, below Willett's 1e-5
 set_tests_properties(lammps/refuse_min_fraction PROPERTIES PASS_REGULAR_EXPRESSION
   "ERROR: pair pendular: radii .* invalid parameter min_fraction = 0.001: allowed range \\[0.00125, 1\\]")
+
+# radii of 0.5 mm against a constant-suction table over 0.1-0.4 mm
+set_tests_properties(lammps/refuse_tabulate PROPERTIES PASS_REGULAR_EXPRESSION
+  "ERROR: pair pendular: radii .* invalid parameter R1 \\(table range\\) = 0.0005: allowed range \\[0.0001, 0.0004\\] m")
 
 # The same scene in LAMMPS and in pendular's stepper: the same trajectory over the
 # first 3,000 steps (docs/lammps.md has the longer, statistical comparison).

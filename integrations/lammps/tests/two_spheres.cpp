@@ -14,6 +14,7 @@
 
 #include <pendular/force/capillary/gorge.hpp>
 #include <pendular/force/capillary/registry.hpp>
+#include <pendular/force/capillary/gorge_table.hpp>
 #include <pendular/force/capillary/tabulated.hpp>
 #include <pendular/force/contact/hertz.hpp>
 #include <pendular/force/contact/linear.hpp>
@@ -114,7 +115,10 @@ void run_case(const std::string& law_name, const Law& law, bool hertz, const std
   std::printf("     %s: worst relative force difference %.3g\n", tag.c_str(), worst);
   delete lmp;
 }
-void run_suction(double suction) {
+// law: pendular's constant-suction law for the reference (force::gorge, or
+// force::gorge_table built as the style builds it from `extra`).
+template <class Law>
+void run_suction(double suction, const Law& law, const std::string& extra = "") {
   const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
   auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
   pendular_lammps_register(lmp);
@@ -126,12 +130,11 @@ void run_suction(double suction) {
     cmd(c);
   // no films: constant suction draws from the reservoir
   cmd("pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary gorge gamma 0.072 theta 0.2 suction " +
-      std::to_string(suction));
+      std::to_string(suction) + " " + extra);
   cmd("pair_coeff * *");
   cmd("timestep 1e-7");
   cmd("compute p all pair pendular");
   cmd("thermo_style custom step c_p[1]");
-  const pendular::force::gorge<double> law(gamma_, theta, suction);
   const auto p = law.pair(R1, R2);
   const double s_max = law.rupture_distance(p);
   const pendular::force::linear_spring_dashpot<double> l(1000, 285.7, pendular::force::damping_kind::restitution,
@@ -139,7 +142,7 @@ void run_suction(double suction) {
   const double m1 = rho * 4.0 / 3 * M_PI * R1 * R1 * R1, m2 = rho * 4.0 / 3 * M_PI * R2 * R2 * R2;
   const auto pc = l.pair_unchecked(R1 * R2 / (R1 + R2), m1 * m2 / (m1 + m2));
   const int i2 = lmp->atom->map(2), i1 = lmp->atom->map(1);
-  const std::string tag = "gorge, suction " + std::to_string(suction) + " Pa";
+  const std::string tag = "gorge, suction " + std::to_string(suction) + " Pa" + (extra.empty() ? "" : ", " + extra);
   auto wet = [&] { return static_cast<double*>(lammps_extract_compute(lmp, "p", 0, 1)); };
   for (double q : {-1.0, 0.0, 0.2, 0.5, 0.9, 0.999}) {
     const double x2 = q < 0 ? 0.0011 : R1 + R2 + q * s_max;
@@ -235,8 +238,12 @@ int main(int argc, char** argv) {
     run_case("tabulated", pendular::force::tabulated<double>(gamma_, theta, t), false,
              "table " + path + " min_fraction 0.05");
   }
-  run_suction(1000);
-  run_suction(10000);
+  for (double S : {1000.0, 10000.0}) run_suction(S, pendular::force::gorge<double>(gamma_, theta, S));
+  // tabulated once on radii 0.4-0.8 mm (5 x 5 x 129 nodes; 3 x 3 x 33 given)
+  const pendular::force::gorge<double> g(gamma_, theta, 1000.0);
+  run_suction(1000.0, pendular::force::gorge_table<double>(g, 4e-4, 8e-4), "tabulate 4e-4 8e-4");
+  run_suction(1000.0, pendular::force::gorge_table<double>(g, 4e-4, 8e-4, 3, 33),
+              "tabulate 4e-4 8e-4 tabulate_nodes 3 33");
   run_rebond("reversible");
   run_rebond("irreversible");
   std::printf("%d passed, %d failed\n", passes, fails);
