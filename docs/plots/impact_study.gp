@@ -1,5 +1,5 @@
 # The [AgglomerateImpact] size and size-distribution study (scripts/repro/impact_study.sh)
-# against the paper's Eqs. 15-17 at each run's own I_c (the -ic run left out): run with
+# against the paper's Eqs. 15-17 at each run's own I_c (the -ic run and runs at other v0 left out): run with
 #   scripts/repro/impact_study_table.py --csv docs/examples/data/impact-study/table.csv
 #   gnuplot docs/plots/impact_study.gp
 if (!exists("f")) f = 'docs/examples/data/impact-study/table.csv'
@@ -13,7 +13,7 @@ set xlabel 'spheres N'
 set logscale x
 set xrange [700:45000]
 set key bottom right
-sel(b, d, c) = (strcol('bonds') eq b && strcol('dist') eq d && column('ic') == 0) ? column(c) : 1/0
+sel(b, d, c) = (strcol('bonds') eq b && strcol('dist') eq d && column('ic') == 0 && column('v0') == 4) ? column(c) : 1/0
 rv = '#1b7837'; ir = '#d73027'
 set ylabel '({/Symbol s}_p / {/Symbol s}_c) / Eq. 15'
 set yrange [0.4:2.1]

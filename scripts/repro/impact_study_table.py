@@ -9,7 +9,9 @@ program's summary.csv, one row per bond type) and <name>.cmd (wall and CPU secon
 the Markdown tables go to stdout. Names: n<N> (diameters uniform by number) or v<N>
 (uniform by volume), -s<seed> for seeds other than 1, -ic for a run whose v0 gives the
 I_c of the 2,000-sphere runs (compared with them at the end, kept out of the other tables);
--rev or -irr for a run of one bond type (its run time is that bond type's alone).
+-rev or -irr for a run of one bond type (its run time is that bond type's alone); -v<v0>
+for a run at another v0 (m/s), kept out of the size tables: at the paper's N, a table of
+the I_c per bond type, the slopes between them and the rev - irr gaps.
 
 Per run and bond type: <d> (number mean), D_0, I_c (Eq. 14, the run's own v_i, D_0,
 <d>), sigma_p/sigma_c beside Eq. 15, D_stop/D_0 (deposit height; centroid height in
@@ -37,7 +39,7 @@ def load(d):
     runs = []
     for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
         name = os.path.basename(path)[:-4]
-        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?(-ic)?(?:-(rev|irr))?", name)
+        m = re.fullmatch(r"([nv])(\d+)(?:-s(\d+))?(-ic)?(?:-(rev|irr))?(?:-v(\d+))?", name)
         if not m:
             continue
         cmd = open(path[:-4] + ".cmd").read()
@@ -47,7 +49,7 @@ def load(d):
             r = {k: (v if k == "bonds" else float(v)) for k, v in row.items()}
             r.update(name=name, dist="number" if m.group(1) == "n" else "volume", N=int(m.group(2)),
                      seed=int(m.group(3) or 1), ic=m.group(4) is not None, wall=wall, cpu=cpu,
-                     one_bond=m.group(5) is not None)
+                     one_bond=m.group(5) is not None, other_v=m.group(6) is not None)
             r["s_rel"] = r["sigma_p_over_sigma_c"] / r["master_sigma"]
             r["D_diff"] = r["D_stop_over_D0"] - r["master_D"]
             r["E_rel"] = r["dE_norm"] / r["master_E"]
@@ -119,7 +121,7 @@ def main():
           "wall and CPU seconds: the whole program (packing and both bond types; * packing and this "
           "bond type only), one core, nice 5-10, shared machine.")
     for bonds in ("reversible", "irreversible"):
-        rb = [r for r in runs if r["bonds"] == bonds and not r["ic"]]
+        rb = [r for r in runs if r["bonds"] == bonds and not r["ic"] and not r["other_v"]]
         series = sorted((r for r in rb if r["dist"] == "number" and r["seed"] == 1), key=lambda r: r["N"])
         print(f"\n### {bonds}: size series (by number, seed 1)\n")
         below = [r for r in series if r["N"] < N_PAPER]
@@ -160,6 +162,40 @@ def main():
             print(f"| {N} | {seed} | {n['mean_d'] * 1e6:.0f} -> {v['mean_d'] * 1e6:.0f} | "
                   f"{n['I_c']:.4f} -> {v['I_c']:.4f} | "
                   + " | ".join(f"{v[key] - n[key]:+.3f}" for key, _ in QUANT) + " |")
+    paper = [r for r in runs if r["N"] == N_PAPER and r["dist"] == "number" and r["seed"] == 1 and not r["ic"]]
+    if len({r["v0"] for r in paper}) > 1:
+        print(f"\n### At the paper's {N_PAPER} spheres: several I_c (v0) per bond type\n")
+        print("Slopes between the lowest and the highest I_c of a bond type: measured and Eq. 15-16's "
+              "over the same two I_c; rev - irr: the gap between the bond types at one I_c "
+              "(relative to the irreversible value for sigma_p/sigma_c).\n")
+        print("| bonds | v0 m/s | I_c | sigma_p/sigma_c | Eq. 15 | ratio | D_stop/D_0 (centroid) | Eq. 16 | "
+              "(Delta E/E)/(v_i/v_p) | Eq. 17 | Z | Z_lost | at rest | CPU s |")
+        print("|" + "---|" * 14)
+        for bonds in ("reversible", "irreversible"):
+            g = sorted((r for r in paper if r["bonds"] == bonds), key=lambda r: r["I_c"])
+            for r in g:
+                print(f"| {bonds} | {r['v0']:g} | {r['I_c']:.4f} | {fmt(r['sigma_p_over_sigma_c'])} | "
+                      f"{fmt(r['master_sigma'])} | {fmt(r['s_rel'])} | {fmt(r['D_stop_over_D0'])} "
+                      f"({fmt(r['D_stop_centroid_over_D0'])}) | {fmt(r['master_D'])} | {r['dE_norm']:.4f} | "
+                      f"{r['master_E']:.4f} | {r['Z']:.2f} | {r['Z_lost']:.2f} | {'yes' if r['at_rest'] else 'no'} | "
+                      f"{r['cpu']:.0f} |")
+            if len(g) >= 2:
+                a, b = g[0], g[-1]
+                dI = b["I_c"] - a["I_c"]
+                print(f"| {bonds} | slope | | d(sigma_p/sigma_c)/dI_c "
+                      f"{(b['sigma_p_over_sigma_c'] - a['sigma_p_over_sigma_c']) / dI:.2f} | "
+                      f"{(b['master_sigma'] - a['master_sigma']) / dI:.2f} | | "
+                      f"d(D_stop/D_0)/dI_c {(b['D_stop_over_D0'] - a['D_stop_over_D0']) / dI:.2f} | "
+                      f"{(b['master_D'] - a['master_D']) / dI:.2f} | | | | | | |")
+        for v0 in sorted({r["v0"] for r in paper}):
+            pr = {r["bonds"]: r for r in paper if r["v0"] == v0}
+            if len(pr) == 2:
+                rv, ir = pr["reversible"], pr["irreversible"]
+                print(f"| rev - irr | {v0:g} | {rv['I_c']:.4f} | "
+                      f"{(rv['sigma_p_over_sigma_c'] - ir['sigma_p_over_sigma_c']) / ir['sigma_p_over_sigma_c']:+.3f} | "
+                      f"{(rv['master_sigma'] - ir['master_sigma']) / ir['master_sigma']:+.3f} | | "
+                      f"{rv['D_stop_over_D0'] - ir['D_stop_over_D0']:+.3f} | {rv['master_D'] - ir['master_D']:+.3f} | "
+                      f"{rv['dE_norm'] - ir['dE_norm']:+.4f} | {rv['master_E'] - ir['master_E']:+.4f} | | | | |")
     ic = [r for r in runs if r["ic"]]
     if ic:
         print("\n### Same I_c, more spheres (-ic runs against the 2,000-sphere runs of the same sizes)\n")
