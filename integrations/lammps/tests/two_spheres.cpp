@@ -34,21 +34,30 @@ void check(bool ok, const std::string& what) {
 
 constexpr double R1 = 5e-4, R2 = 7e-4, V = 1e-12, film0 = 1e-12, gamma_ = 0.072, theta = 0.2, rho = 2500;
 
+// A LAMMPS instance with the style registered, an SI box of 2 cm and the two spheres
+// (1 mm at the origin, 1.4 mm at x = 1.1 mm, density 2500).
+LAMMPS_NS::LAMMPS* two_sphere_box() {
+  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
+  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
+  pendular_lammps_register(lmp);
+  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
+                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
+                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0", "set atom 1 diameter 1e-3",
+                        "set atom 2 diameter 1.4e-3", "set group all density 2500"})
+    lmp->input->one(c);
+  return lmp;
+}
+
+
 // law: pendular's law object, called directly for the reference; extra: words after
 // the law's name in the pair_style command besides gamma, theta and volume.
 template <class Law>
 void run_case(const std::string& law_name, const Law& law, bool hertz, const std::string& extra = "") {
-  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
-  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
-  pendular_lammps_register(lmp);
+  auto* lmp = two_sphere_box();
   auto cmd = [&](const std::string& c) { lmp->input->one(c); };
   const std::string contact = hertz ? "hertz 7e7 0.25 0.5" : "hooke 1000 285.7 0.6 0.6";
-  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
-                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
-                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0", "set atom 1 diameter 1e-3",
-                        "set atom 2 diameter 1.4e-3", "set group all density 2500",
-                        "fix film all property/atom d_film", "set group all d_film 1e-12"})
-    cmd(c);
+  cmd("fix film all property/atom d_film");
+  cmd("set group all d_film 1e-12");
   cmd("pair_style pendular " + contact + " friction 0.4 capillary " + law_name +
       " gamma 0.072 theta 0.2 volume 1e-12 " + extra + " lubrication 1e-3 5e-7");
   cmd("pair_coeff * *");
@@ -119,15 +128,8 @@ void run_case(const std::string& law_name, const Law& law, bool hertz, const std
 // force::gorge_table built as the style builds it from `extra`).
 template <class Law>
 void run_suction(double suction, const Law& law, const std::string& extra = "") {
-  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
-  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
-  pendular_lammps_register(lmp);
+  auto* lmp = two_sphere_box();
   auto cmd = [&](const std::string& c) { lmp->input->one(c); };
-  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
-                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
-                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0", "set atom 1 diameter 1e-3",
-                        "set atom 2 diameter 1.4e-3", "set group all density 2500"})
-    cmd(c);
   // no films: constant suction draws from the reservoir
   cmd("pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary gorge gamma 0.072 theta 0.2 suction " +
       std::to_string(suction) + " " + extra);
@@ -175,15 +177,9 @@ void run_suction(double suction, const Law& law, const std::string& extra = "") 
 // (each `run 1` rebuilds the list, dropping the pair and its history) and touch again.
 // Reversible: a new bridge forms; irreversible: none.
 void run_rebond(const std::string& bonds) {
-  const char* args[] = {"two_spheres", "-log", "none", "-screen", "none", nullptr};
-  auto* lmp = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), MPI_COMM_WORLD);
-  pendular_lammps_register(lmp);
+  auto* lmp = two_sphere_box();
   auto cmd = [&](const std::string& c) { lmp->input->one(c); };
-  for (const char* c : {"units si", "atom_style sphere", "atom_modify map array", "newton off", "comm_modify vel yes",
-                        "boundary f f f", "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01", "create_box 1 box",
-                        "create_atoms 1 single 0 0 0", "create_atoms 1 single 0.0011 0 0",
-                        "create_atoms 1 single 0.005 0 0", "set atom 1 diameter 1e-3", "set atom 2 diameter 1.4e-3",
-                        "set atom 3 diameter 1.4e-3", "set group all density 2500",
+  for (const char* c : {"create_atoms 1 single 0.005 0 0", "set atom 3 diameter 1.4e-3", "set atom 3 density 2500",
                         "fix film all property/atom d_film", "set group all d_film 1e-12"})
     cmd(c);
   cmd("pair_style pendular hooke 1000 285.7 0.6 0.6 friction 0.4 capillary willett gamma 0.072 theta 0.2 volume "
