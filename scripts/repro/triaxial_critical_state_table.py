@@ -169,6 +169,7 @@ def main():
           "omega_s dense / loose | omega_w dense / loose | dD^s dense / loose |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     de, dM, e0 = [], [], []
+    groups = {}  # (sigma_3, E) -> [(|de|, M dense - M loose, |dS_r| relative)]
     for (c, S, E), pr in sorted(pairs.items()):
         if len(pr) < 2:
             continue
@@ -176,6 +177,8 @@ def main():
         de.append(abs(a["e"] - b["e"]))
         dM.append(abs(a["M"] - b["M"]))
         e0.append(abs(a["e0"] - b["e0"]))
+        groups.setdefault((c, E), []).append(
+            (abs(a["e"] - b["e"]), a["M"] - b["M"], abs(a["S_r"] - b["S_r"]) / a["S_r"] if S > 0 else 0.0))
         print(f"| {c:g} | {S:g} | {E / 1e9:g} | {a['e0']:.3f} / {b['e0']:.3f} | {a['S_r0']:.3g} / {b['S_r0']:.3g} | "
               f"{a['e']:.3f} / {b['e']:.3f} | "
               f"{a['M']:.3f} / {b['M']:.3f} | {a['S_r']:.3g} / {b['S_r']:.3g} | {a['Z_s']:.2f} / {b['Z_s']:.2f} | "
@@ -184,6 +187,12 @@ def main():
         print(f"\n{len(de)} pairs: |e0 dense - e0 loose| mean {sum(e0) / len(e0):.3f}; at the critical state "
               f"|e dense - e loose| mean {sum(de) / len(de):.4f}, largest {max(de):.4f}; |M dense - M loose| "
               f"mean {sum(dM) / len(dM):.4f}, largest {max(dM):.4f}.\n")
+        for (c, E), g in sorted(groups.items()):
+            dm = [x[1] for x in g]
+            print(f"* sigma_3 = {c:g} kPa, E = {E / 1e9:g} GPa, {len(g)} pairs: |e dense - e loose| largest "
+                  f"{max(x[0] for x in g):.4f}; M dense - M loose {min(dm):+.3f} to {max(dm):+.3f} (mean "
+                  f"{sum(dm) / len(dm):+.3f}); S_r within {100 * max(x[2] for x in g):.1f} % (relative)")
+        print()
 
     # means of dense and loose; at a --stiff-at pressure where the loose packing did
     # not run at every suction the dense one ran, the dense runs alone (so that wet and
