@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # More cohesive stresses for the 400-sphere sweep of [AgglomerateImpact]
 # (agglomerate_impact --sweep: gamma 2.3 and 9.3 N/m, i.e. sigma_c = 8 and 32 kPa):
-# gamma = 4.64 and 18.6 N/m (sigma_c = 16 and 65 kPa) at the sweep's four (eta, v0)
+# gamma = 4.64 and 1.16 N/m (sigma_c = 16 and 4 kPa; the capillary laws stop at 10 N/m, so
+# the paper's 74 kPa is out of reach) at the sweep's four (eta, v0)
 # and its packing (400 spheres, seed 1), both bond types, so that Z and Z_lost have four
 # sigma_c per curve (docs/reproduction.md A30, A31).
 #
@@ -22,7 +23,7 @@ commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo unknown)
 . "$here/scripts/repro/study_common.sh"
 deadline=$(study_deadline)
 
-for g in 4.64 18.6; do
+for g in 4.64 1.16; do
   for e in 0.05 0.5; do
     for v in 1 4; do
       name="g$g-eta$e-v$v"
