@@ -1,0 +1,5 @@
+command: agglomerate_impact --n 400 --seed 1 --gamma 4.64 --eta 0.05 --v0 4 --out DIR
+commit: ce17089 (plus the working tree at the time)
+date: 2026-12-18T06:24:11Z
+wall_s: 23.42
+cpu_s: 15.38
