@@ -162,13 +162,6 @@ void engine_t<M>::compute(PairPendular& p) {
   int** firsttouch = p.fix_history->firstflag;
   double** firstvalue = p.fix_history->firstvalue;
 
-  // Pass 1: the bridges each owned atom may form this step (pairs in contact without a
-  // bridge, allowed to form). A forming bridge draws on the share film / count of each
-  // film, so that several bridges forming at once on one atom never take more than
-  // its film, whatever the order of the pairs. Each owned atom's pairs are all in this
-  // rank's list (newton off), so its count is complete; ghosts get theirs, with their
-  // films, by one forward communication.
-  // (Constant suction draws on the reservoir, not the films: no counts.)
   // Irreversible bonds: a pair whose bond broke is remembered by both atoms (the tag of
   // the other), so a pair that left the neighbour list, and with it its history, still
   // may not bond again. Each rank records the owned atom of the pairs it computes
@@ -192,6 +185,13 @@ void engine_t<M>::compute(PairPendular& p) {
     row[k] = static_cast<int>(tag[j]);
   };
 
+  // Pass 1: the bridges each owned atom may form this step (pairs in contact without a
+  // bridge, allowed to form). A forming bridge draws on the share film / count of each
+  // film, so that several bridges forming at once on one atom never take more than
+  // its film, whatever the order of the pairs. Each owned atom's pairs are all in this
+  // rank's list (newton off), so its count is complete; ghosts get theirs, with their
+  // films, by one forward communication.
+  // (Constant suction draws on the reservoir, not the films: no counts.)
   double* cand = p.cand.data();
   std::fill(cand, cand + nlocal, 0.0);
   for (int ii = 0; ii < (M::capillary_type::suction_controlled ? 0 : inum); ++ii) {
