@@ -8,7 +8,8 @@ SWEEP_CSV (default docs/examples/agglomerate_impact_sweep.csv): agglomerate_impa
 --sweep (sigma_c = 8 and 32 kPa); DIR (default docs/examples/data/impact-sigma-c): the
 summaries of scripts/repro/impact_sigma_c.sh (16 and 4 kPa, same packing). Markdown to
 stdout. Per bond type, eta and v0: Z and Z_lost at each sigma_c, and the sign of the
-second differences in sigma_c (concave: all < 0; convex: all > 0). Then I_m =
+second differences in sigma_c (concave: all < 0; convex: all > 0); sigma_p/sigma_c and
+D_stop/D_0, and the reversible-minus-irreversible gaps. Then I_m =
 sqrt(Ca (a + St)) (Eq. 13, a = 1e-3) against I_c = sqrt(Ca St) (Eq. 14) over every run.
 """
 import csv
@@ -60,6 +61,23 @@ def main():
         print(f"| {b} | {e:g} | {v:g} | " + ", ".join(f"{x / 1e3:.1f}" for x in xs) + " | "
               + ", ".join(f"{r['Z']:.2f}" for r in g) + f" | {shape(xs, [r['Z'] for r in g])} | "
               + ", ".join(f"{r['Z_lost']:.2f}" for r in g) + f" | {shape(xs, [r['Z_lost'] for r in g])} |")
+    print("\n| bonds | eta Pa s | v0 m/s | sigma_p/sigma_c | D_stop/D_0 |")
+    print("|---|---|---|---|---|")
+    for (b, e, v), g in sorted(curves.items()):
+        print(f"| {b} | {e:g} | {v:g} | " + ", ".join(f"{r['sigma_p_over_sigma_c']:.3f}" for r in g) + " | "
+              + ", ".join(f"{r['D_stop_over_D0']:.3f}" for r in g) + " |")
+    print("\nReversible minus irreversible at each sigma_c (same order): sigma_p/sigma_c relative to the "
+          "irreversible value, D_stop/D_0 difference.\n")
+    print("| eta Pa s | v0 m/s | sigma_p/sigma_c | D_stop/D_0 |")
+    print("|---|---|---|---|")
+    for (b, e, v), g in sorted(curves.items()):
+        if b != "reversible" or ("irreversible", e, v) not in curves:
+            continue
+        h = curves[("irreversible", e, v)]
+        print(f"| {e:g} | {v:g} | " + ", ".join(
+            f"{(x['sigma_p_over_sigma_c'] - y['sigma_p_over_sigma_c']) / y['sigma_p_over_sigma_c']:+.3f}"
+            for x, y in zip(g, h)) + " | " + ", ".join(
+            f"{x['D_stop_over_D0'] - y['D_stop_over_D0']:+.3f}" for x, y in zip(g, h)) + " |")
     rel = []
     for r in runs:
         gd = r["v_i"] / r["D0"]
