@@ -3,7 +3,7 @@
 critical-state) beside [CriticalStateDEM] Table 2 and Eqs. 5, 6, 8, 12-15.
 
     scripts/repro/triaxial_critical_state_table.py [--csv FILE] [--stiffness DIR2]
-        [--stiff-at 10:1,50:2.5,200:10] [DIR]
+        [--stiff-at 10:1,50:2.5,200:10] [--loose-too] [DIR]
 
 DIR (default docs/examples/data/triaxial-critical-state) holds the study's <name>.txt
 summaries, named s<sigma_3>-<d|l>-<dry|S<suction>> (d: dense, mu_prep 0; l: loose,
@@ -29,10 +29,10 @@ mu_prep 0.5). Markdown to stdout; stresses in kPa, compression positive, forces 
    Gamma_s and lambda_s, the mean S_r; each with its standard error, beside Table 2.
 0. (first) The stiffness study (DIR2, default docs/examples/data/triaxial-stiffness):
    the dense packing's critical state at each E. --stiff-at sigma_3[:E],...: at these
-   sigma_3 (kPa) tables 2 and 3 use the runs of DIR2 at E GPa (default 1) instead of DIR's;
-   the means there are of dense and loose where the loose packing ran at every suction
-   the dense one did, else the dense packing's alone; a sigma_3 that DIR lacks is added
-   from DIR2 this way.
+   sigma_3 (kPa) tables 2 and 3 use the runs of DIR2 at E GPa (default 1) instead of DIR's,
+   the dense packing's alone; with --loose-too, the means of dense and loose where the
+   loose packing ran at every suction the dense one did. A sigma_3 that DIR lacks is
+   added from DIR2 this way.
 --csv FILE: the means of 2. as CSV (suction_kPa 0 = dry), the data of
 docs/plots/triaxial_critical_state.gp.
 """
@@ -127,7 +127,12 @@ def main():
     csv = None
     stiff_dir = "docs/examples/data/triaxial-stiffness"
     stiff_at = {}  # sigma_3 kPa -> E Pa
-    while len(args) >= 2 and args[0] in ("--csv", "--stiffness", "--stiff-at"):
+    loose_too = False
+    while args and args[0] == "--loose-too" or len(args) >= 2 and args[0] in ("--csv", "--stiffness", "--stiff-at"):
+        if args[0] == "--loose-too":
+            loose_too = True
+            args = args[1:]
+            continue
         if args[0] == "--csv":
             csv = args[1]
         elif args[0] == "--stiffness":
@@ -194,11 +199,14 @@ def main():
                   f"{sum(dm) / len(dm):+.3f}); S_r within {100 * max(x[2] for x in g):.1f} % (relative)")
         print()
 
-    # means of dense and loose; at a --stiff-at pressure where the loose packing did
-    # not run at every suction the dense one ran, the dense runs alone (so that wet and
-    # dry there come from the same packing; the loose ones are in the table above)
+    # means of dense and loose; at a --stiff-at pressure the dense runs alone, unless
+    # --loose-too and the loose packing ran at every suction the dense one did (so that
+    # wet and dry there come from the same packings; the loose ones are in the table above)
     dense_only = set()
     for c in stiff_at:
+        if not loose_too:
+            dense_only.add(c)
+            continue
         Sd = {S for (cc, S), pr in by.items() if cc == c and "d" in pr}
         Sl = {S for (cc, S), pr in by.items() if cc == c and "l" in pr}
         if Sd != Sl:
