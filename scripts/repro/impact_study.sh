@@ -19,7 +19,7 @@
 #   n31470-rev n31470-irr  the paper's 31,470 spheres, one bond type each (so two
 #                          instances with ONLY filters use both cores)
 #   n31470-rev-v8 n31470-irr-v8  the same at v0 = 8 m/s: a second I_c at the paper's size
-#   n31470-rev-v6          reversible at v0 = 6 m/s: a third
+#   n31470-rev-v6 n31470-irr-v6  v0 = 6 m/s: a third
 # BIN: the program (default build/dev/examples/agglomerate_impact); OUT: result folder
 # (default docs/examples/data/impact-study). Each configuration writes OUT/<name>.csv
 # (summary.csv: one row per bond type), OUT/<name>.txt (the program's stdout),
@@ -59,6 +59,7 @@ configs() {
   echo "n31470-rev-v8 31470 number 1 8 reversible"
   echo "n31470-irr-v8 31470 number 1 8 irreversible"
   echo "n31470-rev-v6 31470 number 1 6 reversible"
+  echo "n31470-irr-v6 31470 number 1 6 irreversible"
 }
 
 configs | while read -r name n dist seed v0 bonds; do

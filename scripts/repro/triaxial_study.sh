@@ -22,7 +22,9 @@
 #                   E = 1 GPa, and sigma_3 = 50 kPa at E = 2.5 GPa (dry, S = 100, 700 kPa);
 #                   the loose packing (mu_prep 0.5) dry and at the seven suctions at 10 kPa
 #                   (E = 1 GPa) and 200 kPa (E = 10 GPa); the other five suctions at 50 kPa
-#   seeds           seeds 3 and 4 of critical-state's dense 10 kPa packing, dry and S = 100 kPa
+#   seeds           seeds 3 and 4 of the dense 10 kPa packing at E = 1 GPa (p/E = 1e-5), dry
+#                   and S = 100 kPa: with the stiffness study's seed 2, the scatter between
+#                   packings (scripts/repro/triaxial_seeds_table.py)
 # BIN: the triaxial program (default build/dev/examples/triaxial); OUT: result folder
 # (default docs/examples/data/triaxial-STUDY). Each configuration writes OUT/<name>.txt
 # (the program's summary), OUT/<name>.csv (the shear rows) and OUT/<name>.cmd (command,
@@ -87,8 +89,8 @@ configs() {
       for S in 20 50 200 300 5000; do echo "E2.5-s50-S$S 50 $S contact 0 2.5e9 2"; done ;;
     seeds)
       for seed in 3 4; do
-        echo "seed$seed-s10-dry 10 0 - 0 1e8 $seed"
-        echo "seed$seed-s10-S100 10 100 contact 0 1e8 $seed"
+        echo "seed$seed-E1-s10-dry 10 0 - 0 1e9 $seed"
+        echo "seed$seed-E1-s10-S100 10 100 contact 0 1e9 $seed"
       done ;;
     *) echo "triaxial_study.sh: unknown study '$study' (friction-limit, critical-state, stiffness, seeds)" >&2; exit 64 ;;
   esac
