@@ -90,6 +90,21 @@ TEST_CASE("triaxial: the capillary pull in the friction limit raises the wet con
   MESSAGE("q_cont/p_cont: default limit " << r_pull << ", contact limit " << r_contact << ", dry M " << dry.M);
   CHECK(r_pull > r_contact);
   CHECK(std::abs(r_contact - dry.M) < std::abs(r_pull - dry.M));
+  // With the contact-only limit (the rule the reproduction rows quote), the wet sample
+  // against the dry one of the same packing ([CriticalStateDEM]; 4,000-sphere values in
+  // docs/reproduction.md): capillarity raises q/p and e at 10 kPa (T9, T17); Bishop's
+  // p' = p + S_r S leaves the wet point above the dry line (T14, Fig. 6b); more solid
+  // contacts (T33, Fig. 13) and a less anisotropic contact network (T36, Fig. 15a).
+  const auto& w = contact_only;
+  const double bishop = w.q / (w.p + w.S_r * cw.suction);
+  MESSAGE("contact limit against dry: M " << w.M << " / " << dry.M << ", e " << w.e << " / " << dry.e
+          << ", q/p' " << bishop << ", omega_s " << w.Z_s << " / " << dry.Z_s << ", dD^s " << w.dDs << " / "
+          << dry.dDs);
+  CHECK(w.M > dry.M);
+  CHECK(w.e > dry.e);
+  CHECK(bishop > dry.M);
+  CHECK(w.Z_s > dry.Z_s);
+  CHECK(w.dDs < dry.dDs);
 }
 
 // [CriticalStateDEM] Sec. 3.1, Figs. 5a, 5c: a dense and a loose sample sheared at the same
