@@ -114,6 +114,23 @@ TEST_CASE("small-volume contact value tends to 2 pi gamma R_D cos(theta)") {
         pendular_test::approx(-pi * gamma * 1e-3 * (std::exp(-0.0082 * L + 0.48) + 0.0018 * L + 0.078)).epsilon(1e-12));
 }
 
+// [CoulombCohesion] Sec. 2: f0 = kappa sqrt(R1 R2) depends only very weakly on the liquid
+// volume. Soulie's contact force over a factor 250 in volume (V/R^3 = 1e-5 to 2.5e-3, the
+// cohesion study's range; theta = 0, equal spheres) moves by less than 5 % (3.7 % by the
+// formula), where Willett's, which follows the meniscus, moves by more.
+TEST_CASE("Soulie's contact force is nearly independent of the bridge volume ([CoulombCohesion] Sec. 2)") {
+  const double gamma = 0.072, R = 1e-3;
+  const auto s = make_closed_form<double>("soulie", gamma, 0.0);
+  const auto w = make_closed_form<double>("willett", gamma, 0.0);
+  const double lo = 1e-5 * R * R * R, hi = 2.5e-3 * R * R * R;
+  const double ds = std::abs(force_at(s, R, R, hi, 0.0) / force_at(s, R, R, lo, 0.0) - 1);
+  const double dw = std::abs(force_at(w, R, R, hi, 0.0) / force_at(w, R, R, lo, 0.0) - 1);
+  MESSAGE("relative change of f0 from V/R^3 = 1e-5 to 2.5e-3: soulie " << ds << ", willett " << dw);
+  CHECK(ds < 0.05);
+  CHECK(ds > 0.0);
+  CHECK(dw > ds);
+}
+
 TEST_CASE("zero beyond rupture, attractive up to it, monotone decay in between") {
   for (auto name : closed_form_names) {
     for (double ratio : {1.0, 3.0, 10.0}) {
