@@ -57,6 +57,33 @@ def load(d):
     return runs
 
 
+def line_fit(xs, ys):
+    """Least-squares line y = a + b x: (a, b)."""
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    return my - b * mx, b
+
+
+def quad_fit(xs, ys):
+    """Least-squares y = a x^2 + b x + c (normal equations, 3 x 3): (a, b, c)."""
+    S = [[sum(x ** (i + j) for x in xs) for j in range(3)] for i in range(3)]
+    t = [sum(y * x ** i for x, y in zip(xs, ys)) for i in range(3)]
+    # Gaussian elimination on [S | t], unknowns (c, b, a)
+    m = [row[:] + [v] for row, v in zip(S, t)]
+    for k in range(3):
+        piv = max(range(k, 3), key=lambda i: abs(m[i][k]))
+        m[k], m[piv] = m[piv], m[k]
+        for i in range(k + 1, 3):
+            f = m[i][k] / m[k][k]
+            m[i] = [u - f * w for u, w in zip(m[i], m[k])]
+    sol = [0.0] * 3
+    for i in (2, 1, 0):
+        sol[i] = (m[i][3] - sum(m[i][j] * sol[j] for j in range(i + 1, 3))) / m[i][i]
+    c, b, a = sol
+    return a, b, c
+
+
 def fmt(x, p=3):
     return f"{x:.{p}f}"
 
@@ -187,6 +214,11 @@ def main():
                       f"{(b['master_sigma'] - a['master_sigma']) / dI:.2f} | | "
                       f"d(D_stop/D_0)/dI_c {(b['D_stop_over_D0'] - a['D_stop_over_D0']) / dI:.2f} | "
                       f"{(b['master_D'] - a['master_D']) / dI:.2f} | | | | | | |")
+        fits = []
+        for bonds in ("reversible", "irreversible"):
+            g = sorted((r for r in paper if r["bonds"] == bonds), key=lambda r: r["I_c"])
+            if len(g) >= 3:
+                fits.append((bonds, g))
         for v0 in sorted({r["v0"] for r in paper}):
             pr = {r["bonds"]: r for r in paper if r["v0"] == v0}
             if len(pr) == 2:
@@ -196,6 +228,23 @@ def main():
                       f"{(rv['master_sigma'] - ir['master_sigma']) / ir['master_sigma']:+.3f} | | "
                       f"{rv['D_stop_over_D0'] - ir['D_stop_over_D0']:+.3f} | {rv['master_D'] - ir['master_D']:+.3f} | "
                       f"{rv['dE_norm'] - ir['dE_norm']:+.4f} | {rv['master_E'] - ir['master_E']:+.4f} | | | | |")
+        if fits:
+            print("\nThe master curves' forms fitted to the runs at this size (three or more I_c; Eq. 15 "
+                  "by least squares in sigma_p/sigma_c, exact through three points; Eqs. 16-17 as lines in "
+                  "log-log: ln(D_0/D_stop - 1) = ln alpha + beta ln I_c, ln q = ln chi + zeta ln I_c), beside "
+                  "the paper's coefficients:\n")
+            print("| bonds | I_c range | Eq. 15 a, b, c | paper | Eq. 16 alpha, beta | paper | Eq. 17 chi, zeta | paper |")
+            print("|---|---|---|---|---|---|---|---|")
+            paper_c = {"reversible": ((125, 7.5, 0.21), (33.20, 1.61), (1.2e-3, -0.75)),
+                       "irreversible": ((95, 8.1, 0.17), (60.20, 1.61), (0.8e-3, -0.75))}
+            for bonds, g in fits:
+                a, b, c = quad_fit([r["I_c"] for r in g], [r["sigma_p_over_sigma_c"] for r in g])
+                la, beta = line_fit([math.log(r["I_c"]) for r in g], [math.log(1 / r["D_stop_over_D0"] - 1) for r in g])
+                lc, zeta = line_fit([math.log(r["I_c"]) for r in g], [math.log(r["dE_norm"]) for r in g])
+                pc = paper_c[bonds]
+                print(f"| {bonds} | {g[0]['I_c']:.4f}-{g[-1]['I_c']:.4f} | {a:.0f}, {b:.1f}, {c:.2f} | "
+                      f"{pc[0][0]}, {pc[0][1]}, {pc[0][2]} | {math.exp(la):.1f}, {beta:.2f} | {pc[1][0]}, {pc[1][1]} | "
+                      f"{math.exp(lc):.2e}, {zeta:.2f} | {pc[2][0]:.1e}, {pc[2][1]} |")
     ic = [r for r in runs if r["ic"]]
     if ic:
         print("\n### Same I_c, more spheres (-ic runs against the 2,000-sphere runs of the same sizes)\n")
