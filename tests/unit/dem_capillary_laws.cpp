@@ -121,8 +121,8 @@ void constant_volume_cycle(const Law& law, double tol = 1e-12, double min_fracti
   const auto pl = law.pair(R1, R2, V);
   const double s_rup = law.rupture_distance(pl);
   REQUIRE(s_rup > 0);
-  dem::simulation<M> sim(M(contact(), dem::no_friction{}, cap(law, V, dem::bond_creation::at_contact, dem::reformation::reversible, min_fraction)),
-                         open_box(), dt, 2e-4);
+  const cap c(law, V, dem::bond_creation::at_contact, dem::reformation::reversible, min_fraction);
+  dem::simulation<M> sim(M(contact(), dem::no_friction{}, c), open_box(), dt, 2e-4);
   const double s0 = 1.3 * s_rup;  // start beyond the rupture distance: no bridge on approach
   const double x1[3] = {-R1 - 0.5 * s0, 0, 0}, x2[3] = {R2 + 0.5 * s0, 0, 0}, v[3] = {0, 0, 0};
   sim.add_sphere(x1, v, R1, 2500, 10 * V);

@@ -50,8 +50,9 @@ TEST_CASE("prepare() checks the largest V/R^3 of the run (the two smallest spher
   build(2.5e-4, false); // small-small: 0.064
 }
 
-// The smallest bridge: min_fraction x 1e-12 m^3 between the two 1 mm spheres has
-// V/R^3 = min_fraction x 1e-3, so Willett's floor 1e-5 needs min_fraction >= 0.01.
+// The smallest bridge: min_fraction x 1e-12 m^3 between two spheres of the largest radius
+// (1 mm; the check takes the range of radii, not the pairs present) has V/R^3 =
+// min_fraction x 1e-3, so Willett's floor 1e-5 needs min_fraction >= 0.01.
 TEST_CASE("prepare() checks the smallest V/R^3 of the run (min_fraction between the two largest spheres)") {
   build(2.5e-4, true, 0.005, "min_fraction", "[0.01, 1]");
   build(2.5e-4, true, 0.0, "min_fraction", "[0.01, 1]");

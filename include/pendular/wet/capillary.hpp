@@ -83,11 +83,12 @@ struct capillary {
   // Validates (host, once) every bridge this model may form between spheres of radii
   // in [Rmin, Rmax], so that no formation refuses in mid-run: the law's domain is a
   // box in (R2/R1, V/R_ref^3) and V/R_ref^3 is largest for the full bridge between
-  // the two smallest spheres and smallest for the smallest bridge the films may form,
-  // min_fraction * bridge_volume, between the two largest (R_ref = R_D, R1 or R2
-  // alike). A refusal of the small end names min_fraction and the least value the
-  // law's range allows (min_fraction = 0 lets bridges of any volume form, so it is
-  // refused by every law).
+  // two spheres of radius Rmin and smallest for the smallest bridge the films may
+  // form, min_fraction * bridge_volume, between two of radius Rmax (R_ref = R_D, R1 or
+  // R2 alike); the corners of the range are checked whether or not such pairs exist.
+  // A refusal of the small end names min_fraction and the least value the law's range
+  // allows (min_fraction = 0 lets bridges of any volume form, so it is refused by
+  // every law).
   void check_radii(T Rmin, T Rmax) const {
     validate::positive("Rmin", Rmin);
     if (!(Rmax >= Rmin)) throw invalid_parameter("Rmax", double(Rmax), "[Rmin, inf) m");
