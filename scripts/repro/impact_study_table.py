@@ -96,13 +96,7 @@ def mean_sd(xs):
 
 def fit_inv_cbrt(points):
     """Least squares q = q_inf + A N^(-1/3) over (N, q); returns q_inf, A."""
-    xs = [n ** (-1 / 3) for n, _ in points]
-    ys = [q for _, q in points]
-    k = len(xs)
-    mx, my = sum(xs) / k, sum(ys) / k
-    sxx = sum((x - mx) ** 2 for x in xs)
-    A = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
-    return my - A * mx, A
+    return line_fit([n ** (-1 / 3) for n, _ in points], [q for _, q in points])
 
 
 QUANT = [("s_rel", "(sigma_p/sigma_c) / Eq. 15"), ("D_diff", "D_stop/D_0 - Eq. 16"),
